@@ -9,12 +9,13 @@ Bdf2Result integrateBdf2(DaeSystem& sys, NewtonSolver& newton, Eigen::VectorXd& 
   Bdf2Result res;
   const long nsteps = static_cast<long>(std::llround(opt.t_end / opt.dt));
   const double dt = opt.dt;
-  Eigen::VectorXd x1 = x, x2 = x, b(x.size());
-  std::vector<Eigen::VectorXd*> hist{&x1};
-  for (long n = 1; n <= nsteps; ++n) {
-    const double t = n * dt;
+  const bool continuing = opt.first_step > 0 && opt.x_previous;
+  Eigen::VectorXd x1 = x, x2 = continuing ? *opt.x_previous : x, b(x.size());
+  std::vector<Eigen::VectorXd*> hist{&x1};  // x2 is overwritten right after
+  for (long n = opt.first_step + 1; n <= nsteps; ++n) {
+    const double t = static_cast<double>(n) * dt;
     double c;
-    if (n == 1) {
+    if (n == 1 || (n == opt.first_step + 1 && !continuing)) {
       c = 1.0 / dt;
       b = -x1 / dt;
     } else {
@@ -33,9 +34,10 @@ Bdf2Result integrateBdf2(DaeSystem& sys, NewtonSolver& newton, Eigen::VectorXd& 
       res.failed_residual = nr.residual;
       res.reason = nr.converged ? "rotation increment within one step too large (reduce dt_s)" : nr.reason;
       x = x1;  // leave the last converged state
+      res.x_previous = x2;
       return res;
     }
-    sys.acceptState(x, hist);  // re-expresses x1 (x2 is not needed any more)
+    sys.acceptState(x, hist);  // re-expresses the history in moved references
     x2 = x1;
     x1 = x;
     res.steps = n;
@@ -47,6 +49,7 @@ Bdf2Result integrateBdf2(DaeSystem& sys, NewtonSolver& newton, Eigen::VectorXd& 
     }
   }
   res.completed = true;
+  res.x_previous = x2;
   return res;
 }
 

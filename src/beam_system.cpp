@@ -500,6 +500,35 @@ void BeamSystem::updateRelativeReferences() {
   rel_[n] = rel(rbar_[n - 1] * rbar_[n].transpose());
 }
 
+std::string BeamSystem::unknownName(int i) const {
+  static const char* groups[6] = {"u", "theta", "F", "M", "P", "H"};
+  const std::string c = std::to_string(i % 3 + 1);
+  if (i < 3) return "root force F" + c;
+  if (i < 6) return "root moment M" + c;
+  if (i < tipDisplacement()) {
+    const int e = (i - 6) / 18, g = ((i - 6) % 18) / 3;
+    return "element " + std::to_string(e + 1) + " " + groups[g] + c;
+  }
+  if (i < tipRotation()) return "tip displacement u" + c;
+  if (i < hingeAngles()) return "tip rotation theta" + c;
+  if (root_ && i < linkTension()) {
+    const int k = i - hingeAngles();
+    if (k < root_->n_hinges) {
+      static const char* kinds[3] = {"flap", "lag", "pitch"};
+      return std::string(kinds[static_cast<int>(root_->hinges[static_cast<std::size_t>(k)].kind)]) +
+             " hinge angle";
+    }
+    return "unused hinge slot";
+  }
+  return i == linkTension() ? "pitch link tension" : "unused slot";
+}
+
+void BeamSystem::setReferences(const std::vector<Eigen::Matrix3d>& refs) {
+  if (refs.size() != rbar_.size()) throw std::invalid_argument("BeamSystem::setReferences: wrong count");
+  rbar_ = refs;
+  updateRelativeReferences();
+}
+
 int BeamSystem::rebase(Eigen::VectorXd& x, const std::vector<Eigen::VectorXd*>& history, double threshold) {
   int moved = 0;
   auto move = [&](int offset, Eigen::Matrix3d& ref) {

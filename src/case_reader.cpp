@@ -540,6 +540,7 @@ private:
                  BladeSpec& b) const;
   SectionStation readStation(const Tree& t, const std::string& path, const BeamRange& beam) const;
   void readAnalysis(const MapView& top, CaseSpec& c) const;
+  void readTrim(const MapView& top, CaseSpec& c) const;
   void readLoads(const Tree& t, const std::string& path, const BeamRange& beam, CaseSpec& c) const;
   PointLoad readPointLoad(const MapView& m, const BeamRange& beam) const;
   DistributedLoad readDistributed(const Tree& t, const std::string& path, const BeamRange& beam) const;
@@ -1133,18 +1134,17 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   const MapView m =
       map(t, "analysis",
           {"type", "integrator", "dt_s", "steps_per_rev", "t_end_s", "revolutions", "newton", "initial_state",
-           "output_every", "linear_solver", "jacobian_update", "continuation", "modes", "ida"},
-          {{"trim", "trim"}});
+           "output_every", "linear_solver", "jacobian_update", "continuation", "modes", "ida", "periodic"});
   AnalysisSpec& a = c.analysis;
-  const Tree& type_node = m.need("type", "type: static | transient");
+  const Tree& type_node = m.need("type", "type: static | transient | modes | periodic | trim");
   const std::string type =
-      choice(type_node, m.at("type"), {"static", "transient", "modes", "trim", "periodic"});
-  if (type != "static" && type != "transient" && type != "modes")
-    fail(type_node, m.at("type"), "analysis type '" + type + "' is not supported in this version",
-         "static, transient or modes");
+      choice(type_node, m.at("type"), {"static", "transient", "modes", "periodic", "trim"});
   a.type = type == "static"      ? AnalysisSpec::Type::Static
            : type == "transient" ? AnalysisSpec::Type::Transient
-                                 : AnalysisSpec::Type::Modes;
+           : type == "modes"     ? AnalysisSpec::Type::Modes
+           : type == "periodic"  ? AnalysisSpec::Type::Periodic
+                                 : AnalysisSpec::Type::Trim;
+  const bool periodic = a.type == AnalysisSpec::Type::Periodic || a.type == AnalysisSpec::Type::Trim;
   if (const Tree* n = m.get("modes")) {
     if (a.type != AnalysisSpec::Type::Modes)
       fail(m.keyPos("modes"), m.at("modes"), "modes settings given but analysis type is '" + type + "'",
@@ -1171,6 +1171,46 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     }
   }
   const bool transient = a.type == AnalysisSpec::Type::Transient;
+  if (periodic) {
+    if (!(c.rotor.omega_rad_s > 0.0))
+      fail(type_node, m.at("type"),
+           "a " + type + " analysis needs a rotating rotor, but rotor omega is " + fmt(c.rotor.omega_rad_s),
+           "rotor.omega_rad_s or omega_rpm > 0");
+    const TimeFunction& g = c.rotor.omega_time_function;
+    if (g.type != TimeFunction::Type::Constant || g.value != 1.0)
+      fail(type_node, m.at("type"),
+           "a " + type + " analysis needs a constant rotor speed, but rotor.spin_up is set",
+           "no rotor.spin_up (the periodic state is at constant omega)");
+    for (const char* k : {"t_end_s", "revolutions"})
+      if (m.get(k))
+        fail(m.keyPos(k), m.at(k),
+             std::string("not used by a ") + type +
+                 " analysis: it marches until the response is periodic (analysis.periodic.max_revolutions "
+                 "bounds it)",
+             "no " + std::string(k) + " (use periodic: {max_revolutions: N})");
+  }
+  if (const Tree* n = m.get("periodic")) {
+    if (!periodic)
+      fail(m.keyPos("periodic"), m.at("periodic"),
+           "periodic settings given but analysis type is '" + type + "'", "type: periodic or trim");
+    const MapView pm =
+        map(*n, m.at("periodic"),
+            {"tol_state", "tol_CT_over_sigma", "tol_beta_deg", "min_revolutions", "max_revolutions"});
+    PeriodicSpec& p = a.periodic;
+    p.tol_state = numberOr(pm, "tol_state", p.tol_state, kPositive);
+    p.tol_CT_over_sigma_given = pm.get("tol_CT_over_sigma") != nullptr;
+    p.tol_CT_over_sigma = numberOr(pm, "tol_CT_over_sigma", p.tol_CT_over_sigma, kPositive);
+    p.tol_beta_given = pm.get("tol_beta_deg") != nullptr;
+    p.tol_beta_rad = numberOr(pm, "tol_beta_deg", p.tol_beta_rad / kDegToRad, kPositive) * kDegToRad;
+    if (auto v = optInteger(pm, "min_revolutions", kAtLeast1)) p.min_revolutions = static_cast<int>(*v);
+    if (auto v = optInteger(pm, "max_revolutions", kAtLeast1)) p.max_revolutions = static_cast<int>(*v);
+    if (p.max_revolutions < p.min_revolutions)
+      fail(*pm.get(pm.get("max_revolutions") ? "max_revolutions" : "min_revolutions"),
+           pm.at(pm.get("max_revolutions") ? "max_revolutions" : "min_revolutions"),
+           "out of range: max_revolutions " + std::to_string(p.max_revolutions) + " < min_revolutions " +
+               std::to_string(p.min_revolutions),
+           "max_revolutions >= min_revolutions");
+  }
 
   if (const Tree* n = m.get("integrator")) {
     a.integrator = choice(*n, m.at("integrator"), {"bdf2", "ida"}) == "ida" ? AnalysisSpec::Integrator::Ida
@@ -1216,6 +1256,28 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   if (transient && !dt && !spr)
     fail(t, m.at("dt_s"), "missing required key 'dt_s' (or 'steps_per_rev')",
          "dt_s > 0 (s) or steps_per_rev >= 1 for a transient analysis");
+  if (periodic) {
+    if (!dt && !spr)
+      fail(t, m.at("steps_per_rev"), "missing required key 'steps_per_rev' (or 'dt_s')",
+           "steps_per_rev >= 8 for a " + type + " analysis");
+    if (a.integrator != AnalysisSpec::Integrator::Bdf2)
+      fail(*m.get("integrator"), m.at("integrator"), "a " + type + " analysis marches with bdf2 only",
+           "integrator: bdf2");
+    const double period = 2.0 * std::numbers::pi / omega;
+    const double steps = period / a.dt_s;
+    const long long ns = std::llround(steps);
+    if (dt && std::abs(steps - static_cast<double>(ns)) > 1e-9 * steps)
+      fail(*dt, m.at("dt_s"),
+           "dt_s " + fmt(a.dt_s) + " s does not divide the revolution (" + fmt(period) +
+               " s) into whole steps",
+           "steps_per_rev (or dt_s = 2 pi/(omega N))");
+    if (ns < 8)
+      fail(dt ? *dt : *spr, m.at(dt ? "dt_s" : "steps_per_rev"),
+           "out of range: " + std::to_string(ns) + " steps per revolution",
+           "at least 8 steps per revolution");
+    a.steps_per_rev = static_cast<int>(ns);
+    a.dt_s = period / static_cast<double>(ns);
+  }
 
   const Tree* tend = m.get("t_end_s");
   const Tree* revs = m.get("revolutions");
@@ -1261,6 +1323,102 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
                  Check{[](double v) { return v > 0.0 && v <= 1.0; }, "a number in (0, 1]"});
     if (auto v = optInteger(cm, "max_steps", kAtLeast1)) a.continuation_max_steps = static_cast<int>(*v);
   }
+}
+
+// ----------------------------------------------------------------------------------------------- trim --
+
+void Reader::readTrim(const MapView& top, CaseSpec& c) const {
+  const bool is_trim = c.analysis.type == AnalysisSpec::Type::Trim;
+  const Tree* n = top.get("trim");
+  if (!n) {
+    if (is_trim) {
+      const Tree& an = *top.get("analysis");
+      fail(*an.find("type"), "analysis.type", "analysis type 'trim' needs a top-level 'trim:' block",
+           "trim: {targets: {CT_over_sigma: ..., beta_1c_deg: ..., beta_1s_deg: ...}}");
+    }
+    return;
+  }
+  if (!is_trim)
+    fail(top.keyPos("trim"), "trim", "trim settings given but analysis.type is not 'trim'",
+         "analysis.type: trim");
+  const MapView m =
+      map(*n, "trim", {"targets", "controls", "tol", "max_iter", "max_step_deg", "perturbation_deg"});
+  TrimSpec& tr = c.trim;
+  const ControlSpec& ctl = c.rotor.control;
+  if (!ctl.enabled)
+    fail(top.keyPos("trim"), "trim",
+         "trim moves the controls of the pitch links, but rotor.control is not given",
+         "rotor.control with pitch_horn, pitch_link and controls (or swashplate height and tilts)");
+  const bool swash = ctl.mode == ControlSpec::Mode::Swashplate;
+  const MapView tm = map(m.need("targets", "targets: {CT_over_sigma, beta_1c_deg, beta_1s_deg} (any subset)"),
+                         m.at("targets"), {"CT_over_sigma", "beta_1c_deg", "beta_1s_deg"});
+  using T = TrimSpec::Target;
+  using C = TrimSpec::Control;
+  if (const Tree* v = tm.get("CT_over_sigma")) {
+    if (!c.rotor.aero.enabled)
+      fail(tm.keyPos("CT_over_sigma"), tm.at("CT_over_sigma"), "a thrust target needs rotor.aero",
+           "rotor.aero (lifting line) for a C_T/sigma target");
+    tr.targets.push_back(T::CT_over_sigma);
+    tr.target_values.push_back(number(*v, tm.at("CT_over_sigma")));
+  }
+  if (const Tree* v = tm.get("beta_1c_deg")) {
+    tr.targets.push_back(T::Beta1c);
+    tr.target_values.push_back(number(*v, tm.at("beta_1c_deg")) * kDegToRad);
+  }
+  if (const Tree* v = tm.get("beta_1s_deg")) {
+    tr.targets.push_back(T::Beta1s);
+    tr.target_values.push_back(number(*v, tm.at("beta_1s_deg")) * kDegToRad);
+  }
+  if (tr.targets.empty())
+    fail(*m.get("targets"), m.at("targets"), "no trim target given",
+         "at least one of CT_over_sigma, beta_1c_deg, beta_1s_deg");
+  const std::vector<std::string> names =
+      swash ? std::vector<std::string>{"height", "tilt_cos", "tilt_sin"}
+            : std::vector<std::string>{"collective", "cyclic_cos", "cyclic_sin"};
+  const auto control = [&](int k) {
+    static const C plain[3] = {C::Collective, C::CyclicCos, C::CyclicSin};
+    static const C sw[3] = {C::Height, C::TiltCos, C::TiltSin};
+    return swash ? sw[k] : plain[k];
+  };
+  if (const Tree* cn = m.get("controls")) {
+    const std::string cp = m.at("controls");
+    if (cn->kind != Tree::Kind::Seq || cn->items.empty())
+      fail(*cn, cp, "wrong type: got " + describe(*cn), "a list of controls: " + joinList(names));
+    for (std::size_t i = 0; i < cn->items.size(); ++i) {
+      const std::string ip = indexed(cp, i);
+      const std::string other = swash ? "collective, cyclic_cos, cyclic_sin" : "height, tilt_cos, tilt_sin";
+      const std::string v = cn->items[i].kind == Tree::Kind::Scalar ? cn->items[i].text : std::string();
+      if (!v.empty() && other.find(v) != std::string::npos &&
+          std::find(names.begin(), names.end(), v) == names.end())
+        fail(cn->items[i], ip,
+             "control '" + v + "' does not match rotor.control, which is given as " +
+                 (swash ? "swashplate height and tilts" : "controls (collective and cyclic)"),
+             "one of: " + joinList(names));
+      const std::string name = choice(cn->items[i], ip, names);
+      const int k = static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+      if (std::find(tr.controls.begin(), tr.controls.end(), control(k)) != tr.controls.end())
+        fail(cn->items[i], ip, "control '" + name + "' listed twice", "each control at most once");
+      tr.controls.push_back(control(k));
+    }
+    if (tr.controls.size() != tr.targets.size())
+      fail(*cn, cp,
+           std::to_string(tr.controls.size()) + " controls for " + std::to_string(tr.targets.size()) +
+               " targets",
+           "as many controls as targets");
+  } else {  // the natural pairing: thrust ↔ collective, β1c ↔ longitudinal (sin), β1s ↔ lateral (cos)
+    for (T t : tr.targets) tr.controls.push_back(control(t == T::CT_over_sigma ? 0 : t == T::Beta1c ? 2 : 1));
+  }
+  if (const Tree* tn = m.get("tol")) {
+    const MapView tl = map(*tn, m.at("tol"), {"CT_over_sigma", "beta_deg"});
+    tr.tol_CT_over_sigma = numberOr(tl, "CT_over_sigma", tr.tol_CT_over_sigma, kPositive);
+    tr.tol_beta_rad = numberOr(tl, "beta_deg", tr.tol_beta_rad / kDegToRad, kPositive) * kDegToRad;
+  }
+  if (auto v = optInteger(m, "max_iter", kAtLeast1)) tr.max_iter = static_cast<int>(*v);
+  tr.max_step_rad = numberOr(m, "max_step_deg", tr.max_step_rad / kDegToRad, kPositive) * kDegToRad;
+  tr.perturbation_rad =
+      numberOr(m, "perturbation_deg", tr.perturbation_rad / kDegToRad,
+               Check{[](double v) { return v > 0.0 && v <= 1.0; }, "a number in (0, 1] (deg)"}) *
+      kDegToRad;
 }
 
 // ---------------------------------------------------------------------------------------------- loads --
@@ -1420,8 +1578,7 @@ CaseSpec Reader::resolve(const Tree& root) {
   if (root.kind == Tree::Kind::Null)
     fail(Pos{}, "", "the case file is empty", "a mapping with schema_version, analysis and rotor");
   const MapView top =
-      map(root, "", {"schema_version", "name", "analysis", "rotor", "loads", "output", "flight"},
-          {{"trim", "trim"}});
+      map(root, "", {"schema_version", "name", "analysis", "rotor", "loads", "output", "flight", "trim"});
   const Tree& sv = top.need("schema_version", "schema_version: 1");
   c.schema_version = static_cast<int>(integer(sv, "schema_version"));
   if (c.schema_version != 1)
@@ -1469,6 +1626,8 @@ CaseSpec Reader::resolve(const Tree& root) {
     }
   }
 
+  readTrim(top, c);
+
   BeamRange beam;
   beam.r0 = c.rotor.blade.root_radius_m;
   beam.r1 = c.rotor.blade.root_radius_m + c.rotor.blade.length_m;
@@ -1477,8 +1636,27 @@ CaseSpec Reader::resolve(const Tree& root) {
 
   int every = c.analysis.output_every;
   if (const Tree* n = top.get("output")) {
-    const MapView om = map(*n, "output", {"every"});
+    const MapView om = map(*n, "output", {"every", "harmonics", "stations_r_over_R"});
     if (auto v = optInteger(om, "every", kAtLeast1)) every = static_cast<int>(*v);
+    if (auto v = optInteger(om, "harmonics",
+                            ICheck{[](long long h) { return h >= 1 && h <= 200; }, "an integer in [1, 200]"}))
+      c.output.harmonics = static_cast<int>(*v);
+    if (const Tree* st = om.get("stations_r_over_R")) {
+      const std::string sp = om.at("stations_r_over_R");
+      if (st->kind != Tree::Kind::Seq || st->items.empty())
+        fail(*st, sp, "wrong type: got " + describe(*st), "a non-empty list of r/R in (0, 1]");
+      const double R = c.rotor.radius_m > 0 ? c.rotor.radius_m : beam.r1;
+      for (std::size_t i = 0; i < st->items.size(); ++i) {
+        const double v = number(st->items[i], indexed(sp, i),
+                                Check{[](double x) { return x > 0.0 && x <= 1.0; }, "r/R in (0, 1]"});
+        if (v * R < beam.r0 - beam.tol)
+          fail(st->items[i], indexed(sp, i),
+               "out of range: r/R = " + fmt(v) + " is inboard of the blade root (r/R = " + fmt(beam.r0 / R) +
+                   ")",
+               "r/R on the blade, in [" + fmt(beam.r0 / R) + ", 1]");
+        c.output.stations_r_over_R.push_back(v);
+      }
+    }
   }
   c.output.every = every;
   c.analysis.output_every = every;

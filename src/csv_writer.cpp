@@ -18,7 +18,8 @@ CsvWriter::~CsvWriter() {
 }
 
 CsvWriter::CsvWriter(CsvWriter&& o) noexcept
-    : f_(std::exchange(o.f_, nullptr)), path_(std::move(o.path_)), columns_(std::move(o.columns_)) {}
+    : f_(std::exchange(o.f_, nullptr)), path_(std::move(o.path_)), columns_(std::move(o.columns_)),
+      sink_(std::move(o.sink_)), to_file_(o.to_file_) {}
 
 CsvWriter& CsvWriter::operator=(CsvWriter&& o) noexcept {
   if (this != &o) {
@@ -26,6 +27,8 @@ CsvWriter& CsvWriter::operator=(CsvWriter&& o) noexcept {
     f_ = std::exchange(o.f_, nullptr);
     path_ = std::move(o.path_);
     columns_ = std::move(o.columns_);
+    sink_ = std::move(o.sink_);
+    to_file_ = o.to_file_;
   }
   return *this;
 }
@@ -35,6 +38,8 @@ void CsvWriter::row(const double* v, int ints) {
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i]))
       throw NonFiniteOutput("non-finite value in " + path_ + " column " + columns_[i]);
+  if (sink_) sink_(*this, v, ints);
+  if (!to_file_) return;
   // Columns before the integer ones (time, psi) are written first, then the integers.
   for (std::size_t i = 0; i < n; ++i) {
     if (i) std::fputc(',', f_);

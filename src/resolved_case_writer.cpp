@@ -112,7 +112,19 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(0, "analysis:");
   o.line(1, std::string("type: ") + (a.type == AnalysisSpec::Type::Static      ? "static"
                                      : a.type == AnalysisSpec::Type::Transient ? "transient"
-                                                                               : "modes"));
+                                     : a.type == AnalysisSpec::Type::Modes     ? "modes"
+                                     : a.type == AnalysisSpec::Type::Periodic  ? "periodic"
+                                                                               : "trim"));
+  const bool periodic = a.type == AnalysisSpec::Type::Periodic || a.type == AnalysisSpec::Type::Trim;
+  if (periodic) {
+    const PeriodicSpec& p = a.periodic;
+    o.line(1, "steps_per_rev: " + std::to_string(a.steps_per_rev));
+    o.line(1, "periodic: {tol_state: " + yamlDouble(p.tol_state) + ", tol_CT_over_sigma: " +
+                  yamlDouble(p.tol_CT_over_sigma) + ", tol_beta_rad: " + yamlDouble(p.tol_beta_rad) +
+                  ", min_revolutions: " + std::to_string(p.min_revolutions) +
+                  ", max_revolutions: " + std::to_string(p.max_revolutions) +
+                  "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
+  }
   if (a.type == AnalysisSpec::Type::Modes) {
     std::string sweep;
     for (double w : a.modes.omega_sweep_rad_s) sweep += (sweep.empty() ? "" : ", ") + yamlDouble(w);
@@ -206,8 +218,27 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
     }
   }
 
+  if (a.type == AnalysisSpec::Type::Trim) {
+    const TrimSpec& t = c.trim;
+    static const char* tn[3] = {"CT_over_sigma", "beta_1c_rad", "beta_1s_rad"};
+    static const char* cn[6] = {"collective", "cyclic_cos", "cyclic_sin", "height", "tilt_cos", "tilt_sin"};
+    o.line(0, "trim:");
+    o.line(1, "targets:");
+    for (std::size_t i = 0; i < t.targets.size(); ++i)
+      o.line(2, std::string(tn[static_cast<int>(t.targets[i])]) + ": " + yamlDouble(t.target_values[i]));
+    std::string cl;
+    for (auto ctl : t.controls) cl += (cl.empty() ? "" : ", ") + std::string(cn[static_cast<int>(ctl)]);
+    o.line(1, "controls: [" + cl + "]");
+    o.line(1, "tol: {CT_over_sigma: " + yamlDouble(t.tol_CT_over_sigma) +
+                  ", beta_rad: " + yamlDouble(t.tol_beta_rad) + "}");
+    o.line(1, "max_iter: " + std::to_string(t.max_iter));
+    o.line(1, "max_step_rad: " + yamlDouble(t.max_step_rad));
+    o.line(1, "perturbation_rad: " + yamlDouble(t.perturbation_rad));
+  }
   o.line(0, "output:");
   o.line(1, "every: " + std::to_string(c.output.every));
+  o.line(1, "harmonics: " + std::to_string(c.output.harmonics) + "  # < 0: max(10, 2 N_blades)");
+  o.line(1, "stations_r_over_R: " + flowVector(c.output.stations_r_over_R));
 }
 
 }  // namespace rotorsim

@@ -18,6 +18,7 @@ struct RotorAerodynamics::InflowModel {
   virtual bool update(double dt, const InflowInput& in) = 0;
   virtual double lambda(double rbar, double psi) const = 0;
   virtual void setUniform(double) {}
+  virtual std::shared_ptr<InflowModel> clone() const = 0;
 };
 
 namespace {
@@ -30,6 +31,9 @@ struct InflowAdapter final : RotorAerodynamics::InflowModel {
   double lambda(double rbar, double psi) const override { return m.calcOutput(rbar, psi); }
   void setUniform(double l) override {
     if constexpr (std::is_same_v<M, MomentumInflow>) m.setStates(typename M::State(l));
+  }
+  std::shared_ptr<RotorAerodynamics::InflowModel> clone() const override {
+    return std::make_shared<InflowAdapter<M>>(*this);
   }
 };
 }  // namespace
@@ -250,6 +254,18 @@ void RotorAerodynamics::advanceInflow(double dt) {
 
 double RotorAerodynamics::inducedInflow(double rbar, double psi) const {
   return inflow_ ? inflow_->lambda(rbar, psi) : 0.0;
+}
+
+RotorAerodynamics::State RotorAerodynamics::saveState() const {
+  State s;
+  if (inflow_) s.inflow = inflow_->clone();
+  s.totals = totals_;
+  return s;
+}
+
+void RotorAerodynamics::restoreState(const State& s) {
+  if (inflow_ && s.inflow) inflow_ = s.inflow->clone();
+  totals_ = s.totals;
 }
 
 void RotorAerodynamics::setLambda0(double l) {

@@ -10,6 +10,8 @@
 #include <memory>
 #include <sstream>
 
+#include "output_writers.hpp"
+#include "periodic_run.hpp"
 #include "rotorsim/assembly/beam_mode_kind.hpp"
 #include "rotorsim/assembly/beam_system.hpp"
 #include "rotorsim/assembly/multi_blade_system.hpp"
@@ -26,188 +28,7 @@ namespace rotorsim {
 
 namespace {
 
-constexpr double kRad2Deg = 180.0 / M_PI;
-
-/// Rodrigues parameters of a rotation matrix for output; the denominator is clipped within 1e-12 of the
-/// 180° singularity (flagged by `clipped`).
-Eigen::Vector3d outputParameters(const Eigen::Matrix3d& r, bool& clipped) {
-  Eigen::Vector3d th;
-  if (rodrigues::fromMatrix(r, th, 1e-12)) return th;
-  clipped = true;
-  th << r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1);
-  return th * (2.0 / 1e-12);
-}
-
-/// Fixed hub frame H components of a frame-a vector of blade m at azimuth ψ_m: rotation by ψ_m about z;
-/// a clockwise rotor mirrors the fixed-frame y axis (CONVENTIONS.md).
-Eigen::Vector3d toHub(const Eigen::Vector3d& v, double psi, bool cw) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  Eigen::Vector3d h(c * v(0) - s * v(1), s * v(0) + c * v(1), v(2));
-  if (cw) h(1) = -h(1);
-  return h;
-}
-
-struct Outputs {
-  CsvWriter tip, root, span, hub;
-  std::unique_ptr<CsvWriter> hinges, link, swash;
-  bool clipped = false;
-  bool cw = false;
-
-  Outputs(const std::string& dir, bool articulated, bool control, bool clockwise)
-      : tip(dir + "/tip.csv", {"time_s", "psi_deg", "blade", "u1_m", "u2_m", "u3_m", "flap_m", "lag_m",
-                               "twist_deg", "rot1", "rot2", "rot3"}),
-        root(dir + "/root_loads.csv",
-             {"time_s", "psi_deg", "blade", "F1_N", "F2_N", "F3_N", "M1_Nm", "M2_Nm", "M3_Nm"}),
-        span(dir + "/span.csv", {"time_s", "psi_deg", "blade", "element", "r_m", "u1_m", "u2_m", "u3_m",
-                                 "rot1", "rot2", "rot3", "F1_N", "F2_N", "F3_N", "M1_Nm", "M2_Nm", "M3_Nm"}),
-        hub(dir + "/hub_loads.csv", {"time_s", "psi_deg", "F1_N", "F2_N", "F3_N", "M1_Nm", "M2_Nm", "M3_Nm",
-                                     "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}),
-        cw(clockwise) {
-    if (articulated)
-      hinges = std::make_unique<CsvWriter>(
-          dir + "/hinges.csv",
-          std::vector<std::string>{"time_s", "psi_deg", "blade", "flap_deg", "lag_deg", "pitch_deg",
-                                   "flap_moment_Nm", "lag_moment_Nm", "pitch_moment_Nm"});
-    if (control) {
-      link = std::make_unique<CsvWriter>(
-          dir + "/pitch_link.csv",
-          std::vector<std::string>{"time_s", "psi_deg", "blade", "elongation_m", "force_N"});
-      swash = std::make_unique<CsvWriter>(
-          dir + "/swashplate.csv",
-          std::vector<std::string>{"time_s", "psi_deg", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"});
-    }
-  }
-
-  void write(const MultiBladeSystem& rotor, double t, const Eigen::VectorXd& X, const Eigen::VectorXd& Xdot) {
-    double psi = std::fmod(rotor.blade(0).azimuth(t) * kRad2Deg, 360.0);
-    if (psi < 0) psi += 360.0;
-    if (psi > 360.0 - 1e-9) psi = 0.0;
-    Eigen::Vector3d Fa = Eigen::Vector3d::Zero(), Ma = Eigen::Vector3d::Zero();
-    Eigen::Vector3d Fh = Eigen::Vector3d::Zero(), Mh = Eigen::Vector3d::Zero();
-    Eigen::Vector3d Fs = Eigen::Vector3d::Zero(), Ms = Eigen::Vector3d::Zero();
-    for (int b = 0; b < rotor.blades(); ++b) {
-      const BeamSystem& sys = rotor.blade(b);
-      const Eigen::VectorXd x = rotor.part(X, b), xd = rotor.part(Xdot, b);
-      const double bl = b + 1;
-      const auto& m = sys.model();
-      {
-        const Eigen::Vector3d u = x.segment<3>(sys.tipDisplacement());
-        const Eigen::Matrix3d R = sys.tipRotationMatrix(x);
-        const Eigen::Vector3d th = outputParameters(R, clipped);
-        const Eigen::AngleAxisd aa(R);
-        const double twist = aa.angle() * aa.axis().dot(m.Cab_tip.col(0)) * kRad2Deg;
-        const double v[12] = {t, psi, bl, u(0), u(1), u(2), u(2), -u(1), twist, th(0), th(1), th(2)};
-        tip.row(v, 1);
-      }
-      {
-        const Eigen::Vector3d F = x.segment<3>(BeamSystem::rootForce()),
-                              M = x.segment<3>(BeamSystem::rootMoment());
-        const double v[9] = {t, psi, bl, F(0), F(1), F(2), M(0), M(1), M(2)};
-        root.row(v, 1);
-      }
-      for (int i = 0; i < m.n; ++i) {
-        const Eigen::Vector3d u = x.segment<3>(BeamSystem::elementState(i, 0));
-        const Eigen::Vector3d th = outputParameters(sys.elementRotation(x, i), clipped);
-        const Eigen::Vector3d F = x.segment<3>(BeamSystem::elementState(i, 2));
-        const Eigen::Vector3d M = x.segment<3>(BeamSystem::elementState(i, 3));
-        const double v[17] = {t,     psi,  bl,   double(i + 1), m.el[i].r_centre,
-                              u(0),  u(1), u(2), th(0),         th(1),
-                              th(2), F(0), F(1), F(2),          M(0),
-                              M(1),  M(2)};
-        span.row(v, 2);
-      }
-      // hub loads: blade m's frame a_m is rotated by 2π(m−1)/N from blade 1's
-      Eigen::Vector3d F, M;
-      sys.hubLoads(t, x, F, M);
-      const double dpsi = sys.bladeAzimuth(t) - sys.azimuth(t);
-      Fa += toHub(F, dpsi, false);
-      Ma += toHub(M, dpsi, false);
-      Fh += toHub(F, sys.bladeAzimuth(t), cw);
-      Mh += toHub(M, sys.bladeAzimuth(t), cw);
-      if (sys.articulatedRoot()) {
-        const auto st = sys.rootState(t, x, xd);
-        const int nh = sys.articulatedRoot()->n_hinges;
-        double ang[3] = {0, 0, 0}, mom[3] = {0, 0, 0};
-        for (int k = 0; k < nh; ++k) {
-          const int slot = static_cast<int>(sys.articulatedRoot()->hinges[static_cast<std::size_t>(k)].kind);
-          ang[slot] = x(sys.hingeAngles() + k) * kRad2Deg;
-          mom[slot] = st.moment_about_hinge(k);
-        }
-        const double v[9] = {t, psi, bl, ang[0], ang[1], ang[2], mom[0], mom[1], mom[2]};
-        hinges->row(v, 1);
-        if (link) {
-          const double T = x(sys.linkTension());
-          const double lv[5] = {t, psi, bl, st.elongation, T};
-          link->row(lv, 1);
-          // the link pulls the swashplate toward the horn: +T e at C (e from C to P)
-          Eigen::Vector3d C, Cd;
-          sys.articulatedRoot()->drive.lowerEnd(sys.bladeAzimuth(t), sys.omega(t), C, Cd);
-          const Eigen::Vector3d f = -st.f_link;
-          Fs += toHub(f, sys.bladeAzimuth(t), cw);
-          Ms += toHub(C.cross(f), sys.bladeAzimuth(t), cw);
-        }
-      }
-    }
-    const double hv[14] = {t,     psi,   Fa(0), Fa(1), Fa(2), Ma(0), Ma(1),
-                           Ma(2), Fh(0), Fh(1), Fh(2), Mh(0), Mh(1), Mh(2)};
-    hub.row(hv, 0);
-    if (swash) {
-      const double sv[8] = {t, psi, Fs(0), Fs(1), Fs(2), Ms(0), Ms(1), Ms(2)};
-      swash->row(sv, 0);
-    }
-  }
-  void flush() {
-    for (CsvWriter* w : {&tip, &root, &span, &hub}) w->flush();
-    for (auto* w : {hinges.get(), link.get(), swash.get()})
-      if (w) w->flush();
-  }
-};
-
-/// airloads.csv, rotor.csv, inflow.csv (CASE_FORMAT.md).
-struct AeroOutputs {
-  CsvWriter air, rotor, inflow;
-  explicit AeroOutputs(const std::string& dir)
-      : air(dir + "/airloads.csv", {"time_s", "psi_deg", "blade", "r_m", "r_over_R", "alpha_deg", "mach",
-                                    "inflow_m_s", "lift_N_m", "drag_N_m", "moment_Nm_m", "cl", "cd", "cm"}),
-        rotor(dir + "/rotor.csv", {"time_s", "psi_deg", "thrust_N", "torque_Nm", "power_W", "CT",
-                                   "CT_over_sigma", "CP", "sectional_power_W", "CL_roll", "CM_pitch"}),
-        inflow(dir + "/inflow.csv", {"time_s", "psi_deg", "lambda0"}) {}
-  void write(const RotorAerodynamics& a, const MultiBladeSystem& sys, double t) {
-    double psi = std::fmod(sys.blade(0).azimuth(t) * kRad2Deg, 360.0);
-    if (psi < 0) psi += 360.0;
-    if (psi > 360.0 - 1e-9) psi = 0.0;
-    const double R = sys.blade(0).model().root_radius + sys.blade(0).model().length;
-    for (const auto& s : a.sections()) {
-      const double v[14] = {t,      psi,          double(s.blade), s.r_m,  s.r_m / R, s.alpha * kRad2Deg,
-                            s.mach, s.inflow_m_s, s.lift,          s.drag, s.moment,  s.cl,
-                            s.cd,   s.cm};
-      air.row(v, 1);
-    }
-    const auto& T = a.totals();
-    const double rv[11] = {
-        t,    psi, T.thrust_N, T.torque_Nm, T.power_W, T.CT, T.CT_over_sigma, T.CP, T.sectional_power_W,
-        T.CL, T.CM};
-    rotor.row(rv, 0);
-    const double iv[3] = {t, psi, a.lambda0()};
-    inflow.row(iv, 0);
-    air.flush();
-    rotor.flush();
-    inflow.flush();
-  }
-};
-
-std::unique_ptr<SparseLinearSolver> makeSolver(AnalysisSpec::LinearSolver s) {
-  return s == AnalysisSpec::LinearSolver::Umfpack ? makeUmfpackSolver() : makeKluSolver();
-}
-
-std::string yamlString(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    o += ch;
-  }
-  return o + "\"";
-}
+using namespace detail;
 
 struct ModalRun {
   bool ok = false;
@@ -330,6 +151,8 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   const auto t_start = std::chrono::steady_clock::now();
   fs::create_directories(outdir);
   RunSummary sum;
+  if (spec.analysis.type == AnalysisSpec::Type::Periodic || spec.analysis.type == AnalysisSpec::Type::Trim)
+    return detail::runPeriodic(spec, outdir, show_progress);
   if (spec.analysis.type == AnalysisSpec::Type::Modes) {
     try {
       sum = runModes(spec, outdir);
@@ -365,7 +188,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   nopt.modified = false;
   NewtonSolver newton(sys, *lin, nopt);
   Outputs out(outdir, spec.rotor.root == RotorSpec::Root::Articulated, spec.rotor.control.enabled,
-              spec.rotor.clockwise);
+              spec.rotor.clockwise, spec.output.stations_r_over_R, spec.rotor.radius_m);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
   std::unique_ptr<RotorAerodynamics> aero;
   std::unique_ptr<AeroOutputs> aout;
@@ -463,8 +286,8 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
       Bdf2Options bo;
       bo.dt = an.dt_s;
       bo.t_end = an.t_end_s;
-      if (aero)  // loose coupling: inflow states advanced with the last step's loads, airloads at the
-                 // prediction
+      if (aero)  // loose coupling: inflow states advanced with the loads of the last converged step,
+                 // airloads at the prediction
         bo.before_step = [&](double t, const Eigen::VectorXd& xp) {
           aero->advanceInflow(an.dt_s);
           aero->computeLoads(t, xp);
@@ -474,13 +297,13 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
       x_prev = x;
       Eigen::VectorXd xdot_out = zero;
       tr = integrateBdf2(sys, newton, x, bo, [&](long n, double t, const Eigen::VectorXd& xs) {
-        if (n % every == 0 || n == nsteps) {
+        const bool row = n % every == 0 || n == nsteps;
+        // airloads of the converged state: outputs, and the totals the next inflow update uses
+        if (aero) aero->computeLoads(t, xs, row);
+        if (row) {
           xdot_out = (xs - x_prev) / an.dt_s;  // for the damper terms of the link force output only
           out.write(sys, t, xs, xdot_out);
-          if (aero) {
-            aero->computeLoads(t, xs, true);  // airloads of the converged state (the next step recomputes)
-            aout->write(*aero, sys, t);
-          }
+          if (aero) aout->write(*aero, sys, t);
           ++output_rows;
         }
         x_prev = xs;
@@ -557,18 +380,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   if (out.clipped)
     y << "warnings:\n  - \"a rotation within 1e-12 of 180 degrees: Rodrigues parameters clipped in the "
          "output\"\n";
-  y << "conventions:\n"
-    << "  units: SI\n"
-    << "  frame_a: \"hub rotating frame: a1 radial along the undeformed blade, a3 up the shaft, a2 = a3 x a1 "
-       "(direction of rotation)\"\n"
-    << "  rotations: \"rot1..rot3 are Rodrigues parameters 2 tan(phi/2) e of the section rotation relative "
-       "to its "
-       "undeformed orientation, components in frame a\"\n"
-    << "  span_loads: \"span.csv F, M are element-centre internal loads in the deformed section frame B\"\n"
-    << "  root_loads: \"internal force and moment at the root (load the blade transmits to the hub), frame "
-       "a, "
-       "tension positive\"\n"
-    << "  flap_lag: \"flap_m = u3, lag_m = -u2 (positive aft)\"\n";
+  writeConventions(y);
   y << "input:\n";
   writeResolvedCase(y, spec);
   return sum;

@@ -17,6 +17,7 @@
 // references differ by r_{j−1,j} = param(R̄_{j−1} R̄_jᵀ); with all R̄ = Δ the equations are exactly the seed's.
 #pragma once
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rotorsim/assembly/dae_system.hpp"
@@ -96,6 +97,12 @@ public:
   Eigen::Matrix3d elementRotation(const Eigen::VectorXd& x, int i) const;
   Eigen::Matrix3d tipRotationMatrix(const Eigen::VectorXd& x) const;
   const std::vector<Eigen::Matrix3d>& references() const { return rbar_; }
+  /// What unknown i is, for messages ("element 3 theta2", "lag hinge angle", "link tension").
+  std::string unknownName(int i) const;
+  /// Restore references saved from references() (a march snapshot); states saved with them stay valid.
+  void setReferences(const std::vector<Eigen::Matrix3d>& refs);
+  /// The swashplate drive of the pitch link (controls or swashplate height and tilts); null without a link.
+  PitchLinkDrive* pitchDrive() { return root_ && root_->has_link ? &root_->drive : nullptr; }
 
 private:
   void buildPattern();

@@ -36,6 +36,12 @@ public:
     return x.segment(offset(m), blade(m).size());
   }
   Eigen::VectorXd undeformedState(double t, bool centrifugal_tension) const;
+  /// "blade m: <the blade's name of the unknown>".
+  std::string unknownName(int i) const {
+    int m = 0;
+    while (m + 1 < blades() && offset(m + 1) <= i) ++m;
+    return "blade " + std::to_string(m + 1) + " " + blade(m).unknownName(i - offset(m));
+  }
 
 private:
   std::vector<std::unique_ptr<BeamSystem>> blades_;

@@ -63,6 +63,15 @@ public:
   /// The free-stream inflow ratio through the disk (positive down): −μ tan αs − λ_c.
   double freeStreamInflow() const;
 
+  /// What a march snapshot needs to resume bit-identically: the inflow states and the last totals (the
+  /// next inflow update reads them). The airloads themselves are recomputed before every step.
+  struct State {
+    std::shared_ptr<const InflowModel> inflow;
+    RotorTotals totals;
+  };
+  State saveState() const;
+  void restoreState(const State& s);
+
 private:
   double chordAt(double r) const;
   void coefficients(double r, double alpha, double mach, double& cl, double& cd, double& cm) const;

@@ -69,8 +69,34 @@ struct IdaSpec {
   bool calc_ic = false;  // IDACalcIC for inconsistent starts (initial_state: undeformed)
 };
 
+/// analysis.periodic — the periodic march (analysis.type periodic | trim): revolution-to-revolution changes
+/// below which the response counts as periodic. Under trim, unset output tolerances are a tenth of the trim
+/// tolerances.
+struct PeriodicSpec {
+  double tol_state = 1.0e-4;  // ‖(X_k − X_{k−1})/scale‖_∞ at ψ = 0
+  double tol_CT_over_sigma = 1.0e-6;
+  double tol_beta_rad = 1.0e-3 * 3.14159265358979323846 / 180.0;
+  bool tol_CT_over_sigma_given = false, tol_beta_given = false;
+  int min_revolutions = 2;
+  int max_revolutions = 60;  // per periodic solution
+};
+
+/// Top-level `trim` (analysis.type: trim): wind-tunnel trim of the controls to targets.
+struct TrimSpec {
+  enum class Target { CT_over_sigma, Beta1c, Beta1s };
+  enum class Control { Collective, CyclicCos, CyclicSin, Height, TiltCos, TiltSin };
+  std::vector<Target> targets;
+  std::vector<double> target_values;  // SI (β in rad)
+  std::vector<Control> controls;      // as many as targets
+  double tol_CT_over_sigma = 1.0e-5;
+  double tol_beta_rad = 0.005 * 3.14159265358979323846 / 180.0;
+  int max_iter = 20;
+  double max_step_rad = 2.0 * 3.14159265358979323846 / 180.0;      // per iteration, per control
+  double perturbation_rad = 0.1 * 3.14159265358979323846 / 180.0;  // finite-difference step
+};
+
 struct AnalysisSpec {
-  enum class Type { Static, Transient, Modes };
+  enum class Type { Static, Transient, Modes, Periodic, Trim };
   enum class Integrator { Bdf2, Ida };
   enum class InitialState { Steady, Undeformed };
   enum class LinearSolver { Umfpack, Klu };
@@ -89,6 +115,8 @@ struct AnalysisSpec {
   int continuation_max_steps = 2000;
   ModesSpec modes;
   IdaSpec ida;
+  int steps_per_rev = 0;  // periodic | trim: steps per revolution (from steps_per_rev or dt_s)
+  PeriodicSpec periodic;
 };
 
 struct BladeSpec {
@@ -182,6 +210,8 @@ struct RotorSpec {
 
 struct OutputSpec {
   int every = 1;
+  int harmonics = -1;                     // highest harmonic in harmonics.csv; < 0: max(10, 2 N_blades)
+  std::vector<double> stations_r_over_R;  // stations.csv: states interpolated at these r/R
 };
 
 struct CaseSpec {
@@ -193,6 +223,7 @@ struct CaseSpec {
   std::vector<PointLoad> point_loads;
   std::vector<DistributedLoad> distributed_loads;
   FlightSpec flight;
+  TrimSpec trim;
   OutputSpec output;
 };
 

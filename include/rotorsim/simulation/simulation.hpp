@@ -1,5 +1,5 @@
-// The object that runs one case: builds the model and the system, solves (static or transient), and
-// writes the output folder of CASE_FORMAT.md (run.yaml, tip.csv, root_loads.csv, span.csv).
+// The object that runs one case: builds the model and the system, solves (static, transient, modes, periodic
+// or trim), and writes the output folder of CASE_FORMAT.md (run.yaml, tip.csv, root_loads.csv, span.csv).
 #pragma once
 #include <string>
 
@@ -14,6 +14,8 @@ struct RunSummary {
   long steps = 0;
   long newton_iterations = 0;
   double wall_time_s = 0.0;
+  long revolutions = 0;     // periodic | trim: revolutions marched in all
+  int trim_iterations = 0;  // trim: accepted Newton iterations
 };
 
 /// Runs the case and writes everything to outdir (created if needed). Never throws for a failed solve:

@@ -16,6 +16,10 @@ struct Bdf2Options {
   /// Called before each step's Newton solve with the step's time and predicted state (loose coupling:
   /// the aerodynamic loads of the step are evaluated there and held during the Newton iterations).
   std::function<void(double, const Eigen::VectorXd&)> before_step;
+  /// Continuing a march: the index of the step that produced x (t = first_step·dt) and the state one step
+  /// before it, so the first step is already BDF2. first_step = 0 starts with backward Euler.
+  long first_step = 0;
+  const Eigen::VectorXd* x_previous = nullptr;
 };
 
 struct Bdf2Result {
@@ -29,10 +33,12 @@ struct Bdf2Result {
   double failed_time = 0.0;
   double failed_residual = 0.0;
   std::string reason;
+  /// The state one step before the returned x (BDF2 history, for continuing the march).
+  Eigen::VectorXd x_previous;
 };
 
-/// Integrates from (0, x) to t_end. After every completed step `on_step(step, t, x)` is called; it may
-/// return false to stop (e.g. output failure).
+/// Integrates from (first_step·dt, x) to t_end (steps first_step+1 … round(t_end/dt), t = n·dt). After every
+/// completed step `on_step(step, t, x)` is called; it may return false to stop (e.g. output failure).
 Bdf2Result integrateBdf2(DaeSystem& sys, NewtonSolver& newton, Eigen::VectorXd& x, const Bdf2Options& opt,
                          const std::function<bool(long, double, const Eigen::VectorXd&)>& on_step);
 

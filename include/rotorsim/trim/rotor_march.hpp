@@ -1,0 +1,95 @@
+// RotorMarch: the rotor's time march revolution by revolution (BDF2, loosely coupled airloads), with
+// snapshots so a march can be resumed bit-identically (trim perturbations, the output pass).
+//
+// Step n (t_n = n Δt), with loose coupling as in the seed:
+//   1. inflow states advanced over Δt with the totals of the converged step n−1;
+//   2. airloads evaluated at the BDF2 predictor 2X_{n−1} − X_{n−2} and held during Newton;
+//   3. Newton on the BDF2 residual; 4. airloads (totals) of the converged X_n for the outputs and step n+1.
+// Newton's factorization is dropped at the start of every revolution, so a revolution is a deterministic
+// function of its starting snapshot and the controls.
+//
+// Trim outputs of a revolution (S steps, samples at the end of each step):
+//   C_T/σ = (1/S) Σ C_T/σ(t_k);  β0, β1c, β1s = harmonics of each blade's flapping on its own azimuth ψ_m,
+//   averaged over the blades. Flapping is the flap hinge angle; without a flap hinge the tip-equivalent
+//   angle β = atan2(u3_tip, x_tip) (x_tip the tip's radial position, frame a).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rotorsim/assembly/multi_blade_system.hpp"
+#include "rotorsim/coupling/rotor_aerodynamics.hpp"
+#include "rotorsim/solve/newton.hpp"
+#include "rotorsim/time/bdf2.hpp"
+
+namespace rotorsim {
+
+/// Flapping angle of one blade (rad) from its own state x (see above).
+double bladeFlapping(const BeamSystem& blade, const Eigen::VectorXd& x);
+
+struct MarchSnapshot {
+  long step = 0;                  // index of the step that produced x
+  Eigen::VectorXd x, x_previous;  // BDF2 history
+  std::vector<std::vector<Eigen::Matrix3d>> references;
+  RotorAerodynamics::State aero;
+};
+
+struct RevolutionOutputs {
+  double CT_over_sigma = 0;
+  double beta0 = 0, beta1c = 0, beta1s = 0;  // rad
+  double state_change = 0;  // ‖(X_end − X_start)/scale‖_∞ over the configuration unknowns (u, θ, hinges)
+  int state_change_index = 0;  // the unknown where it is largest
+};
+
+struct MarchStatistics {
+  long steps = 0, newton_iterations = 0, factorizations = 0;
+  int max_iterations_per_step = 0;
+  long revolutions = 0;
+  double airloads_s = 0, inflow_s = 0;  // wall time in the airloads and the inflow update
+};
+
+class RotorMarch {
+public:
+  /// `aero` may be null (vacuum). `modified`: modified Newton during the march.
+  RotorMarch(MultiBladeSystem& sys, NewtonSolver& newton, RotorAerodynamics* aero, int steps_per_rev,
+             double dt, bool modified);
+
+  /// The state at t = 0 (e.g. the steady solution); the airloads of x0 are computed.
+  void start(const Eigen::VectorXd& x0);
+
+  /// Called after every converged step with (step, t, X, Ẋ) — Ẋ by the BDF formula of that step — once the
+  /// airloads of X are computed (recorded sections if `record_sections`).
+  using StepObserver =
+      std::function<void(long step, double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot)>;
+  /// March one revolution. False if a step failed (failure() says where and why; the state is left at the
+  /// last converged step).
+  bool revolution(RevolutionOutputs& out, const StepObserver& observe = {}, bool record_sections = false);
+
+  MarchSnapshot snapshot() const;
+  void restore(const MarchSnapshot& s);
+
+  const Eigen::VectorXd& state() const { return x_; }
+  long step() const { return step_; }
+  double time() const { return static_cast<double>(step_) * dt_; }
+  int stepsPerRevolution() const { return steps_per_rev_; }
+  double dt() const { return dt_; }
+  const MarchStatistics& statistics() const { return stats_; }
+  const Bdf2Result& failure() const { return last_; }
+  MultiBladeSystem& system() { return sys_; }
+  RotorAerodynamics* aero() { return aero_; }
+
+private:
+  MultiBladeSystem& sys_;
+  NewtonSolver& newton_;
+  RotorAerodynamics* aero_;
+  int steps_per_rev_;
+  double dt_;
+  bool modified_;
+  long step_ = 0;
+  Eigen::VectorXd x_, x_prev_, x_start_, xdot_, xprev2_, config_weight_;
+  std::vector<double> psi_, beta_, ct_;
+  Bdf2Result last_;
+  MarchStatistics stats_;
+};
+
+}  // namespace rotorsim

@@ -1,0 +1,102 @@
+#include "rotorsim/trim/harmonic_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "rotorsim/io/csv_writer.hpp"
+
+namespace rotorsim {
+
+HarmonicCoefficients harmonicCoefficients(const double* psi, const double* x, int count, int n_max) {
+  HarmonicCoefficients h;
+  h.cos.assign(static_cast<std::size_t>(n_max + 1), 0.0);
+  h.sin.assign(static_cast<std::size_t>(n_max + 1), 0.0);
+  if (count <= 0) return h;
+  for (int k = 0; k < count; ++k) {
+    h.cos[0] += x[k];
+    for (int n = 1; n <= n_max; ++n) {
+      h.cos[static_cast<std::size_t>(n)] += x[k] * std::cos(n * psi[k]);
+      h.sin[static_cast<std::size_t>(n)] += x[k] * std::sin(n * psi[k]);
+    }
+  }
+  h.cos[0] /= count;
+  for (int n = 1; n <= n_max; ++n) {
+    h.cos[static_cast<std::size_t>(n)] *= 2.0 / count;
+    h.sin[static_cast<std::size_t>(n)] *= 2.0 / count;
+  }
+  return h;
+}
+
+void HarmonicCollector::add(const std::string& quantity, int blade, double psi, double value) {
+  const auto key = std::make_pair(quantity, blade);
+  auto it = index_.find(key);
+  if (it == index_.end()) {
+    it = index_.emplace(key, series_.size()).first;
+    series_.push_back(Series{quantity, blade, {}, {}});
+  }
+  Series& s = series_[it->second];
+  s.psi.push_back(psi);
+  s.x.push_back(value);
+}
+
+std::vector<HarmonicCollector::Row> HarmonicCollector::rows() const {
+  // quantities in first-seen order, blades ascending within a quantity
+  std::vector<std::size_t> order(series_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::size_t> first(series_.size());
+  for (std::size_t i = 0; i < series_.size(); ++i) {
+    first[i] = i;
+    for (std::size_t j = 0; j < i; ++j)
+      if (series_[j].quantity == series_[i].quantity) {
+        first[i] = first[j];
+        break;
+      }
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (first[a] != first[b]) return first[a] < first[b];
+    return series_[a].blade < series_[b].blade;
+  });
+  std::vector<Row> out;
+  for (std::size_t i : order) {
+    const Series& s = series_[i];
+    const HarmonicCoefficients h =
+        harmonicCoefficients(s.psi.data(), s.x.data(), static_cast<int>(s.x.size()), n_max_);
+    for (int n = 0; n <= n_max_; ++n)
+      out.push_back(Row{s.quantity, s.blade, n, h.cos[static_cast<std::size_t>(n)],
+                        h.sin[static_cast<std::size_t>(n)]});
+  }
+  return out;
+}
+
+HarmonicCoefficients HarmonicCollector::coefficients(const std::string& quantity, int blade) const {
+  const auto it = index_.find(std::make_pair(quantity, blade));
+  if (it == index_.end()) return {};
+  const Series& s = series_[it->second];
+  return harmonicCoefficients(s.psi.data(), s.x.data(), static_cast<int>(s.x.size()), n_max_);
+}
+
+const std::vector<double>* HarmonicCollector::samples(const std::string& quantity, int blade) const {
+  const auto it = index_.find(std::make_pair(quantity, blade));
+  return it == index_.end() ? nullptr : &series_[it->second].x;
+}
+
+void HarmonicCollector::write(const std::string& path) const {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
+  std::fputs("quantity,blade,n,cos,sin,amplitude,phase_deg\n", f);
+  for (const Row& r : rows()) {
+    if (!std::isfinite(r.cos) || !std::isfinite(r.sin)) {
+      std::fclose(f);
+      throw NonFiniteOutput("non-finite harmonic of " + r.quantity + " in " + path);
+    }
+    const double amp = std::hypot(r.cos, r.sin);
+    const double phase = amp > 0 ? std::atan2(r.sin, r.cos) * 180.0 / M_PI : 0.0;
+    std::fprintf(f, "%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
+                 r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
+  }
+  std::fclose(f);
+}
+
+}  // namespace rotorsim
