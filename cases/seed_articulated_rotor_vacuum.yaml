@@ -6,11 +6,17 @@
 #   - coincident flap and lag hinges at 0.06 m (e = 5.3% R, typical of articulated model rotors 4-6%), pitch
 #     bearing just outboard at 0.07 m, elastic blade from 0.08 m to the tip;
 #   - uniform blade: 0.40 kg/m (0.42 kg per blade), EA = 3e6 N, EI_flap = 20 N m^2, EI_lag = 400 N m^2,
-#     GJ = 15 N m^2 (first torsion about 4/rev), shear rigid; sectional inertias about the reference axis
+#     GJ = 60 N m^2 (first torsion about 7.6/rev; the model has no structural damping, and a softer blade
+#     (GJ = 15, 3.8/rev) keeps an undamped torsion oscillation that never lets a forward-flight march become
+#     periodic), shear rigid; sectional inertias about the reference axis
 #     i22 = 3.6e-6 kg m (thickness), i33 = 5.4e-5 kg m (chord 0.06 m), i11 = i22 + i33;
-#   - lag damper 1.0 N m s/rad (about 5% critical on the 0.29/rev lag mode), no hinge springs;
+#   - lag damper 5.0 N m s/rad (about 27% critical on the 0.29/rev lag mode, typical of articulated rotors,
+#     which need lag damping against ground resonance), no hinge springs;
 #   - pitch horn 0.03 m toward the leading edge; link lower end 0.10 m below the horn point at zero controls;
-#     link stiffness 2e5 N/m (rigid-blade feathering frequency about 8.6/rev), damping 0;
+#     link stiffness 2e5 N/m (rigid-blade feathering frequency about 8.6/rev), link damping 40 N s/m: about
+#     5% critical on the coupled torsion-feathering mode (about 6/rev in hover), standing in for the
+#     structural damping the beam model does not have (with none that mode decays by only 3% per revolution
+#     and rings for hundreds of revolutions after any change of the controls);
 #   - 10 elements (as the seed), 360 steps per revolution, 2 revolutions from the steady state.
 schema_version: 1
 name: seed_articulated_rotor_vacuum
@@ -28,11 +34,11 @@ rotor:
     precone_deg: 0.0
     hinges:
       - {type: flap, radius_m: 0.06}
-      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 1.0}
+      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 5.0}
       - {type: pitch, radius_m: 0.07}
   control:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
-    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
     controls: {collective_deg: 1.30, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   blade:
@@ -40,7 +46,7 @@ rotor:
     elements: 10
     sections:
       - r_m: 0.08
-        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 15.0, 20.0, 400.0]
+        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]
         mass_per_length_kg_m: 0.40
         inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]
 output:

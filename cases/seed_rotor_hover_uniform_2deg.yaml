@@ -19,11 +19,11 @@ rotor:
     type: articulated
     hinges:
       - {type: flap, radius_m: 0.06}
-      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 1.0}
+      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 5.0}
       - {type: pitch, radius_m: 0.07}
   control:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
-    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
     controls: {collective_deg: 2.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   aero:
@@ -38,7 +38,7 @@ rotor:
     elements: 10
     sections:
       - r_m: 0.08
-        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 15.0, 20.0, 400.0]
+        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]
         mass_per_length_kg_m: 0.40
         inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]
 output:

@@ -1,6 +1,7 @@
 // analysis.type periodic | trim (CASE_FORMAT.md): the periodic march, wind-tunnel trim, and the outputs of
 // the final revolution (re-marched from its starting snapshot with every writer on, so the files and the
 // trim figures come from the same revolution bit for bit).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -98,11 +99,20 @@ public:
   }
 
   bool periodicSolution(const Eigen::VectorXd& c, Eigen::VectorXd& y, std::string& why) override {
-    setControls(c);
+    // New controls are blended in over the first revolution, g = 3s² − 2s³ (s = time fraction): a step
+    // would ring the lightly damped torsion and feathering modes.
+    const Eigen::VectorXd from = controls_.size() == c.size() ? controls_ : c;
+    const double t0 = march_.time(), T = march_.dt() * march_.stepsPerRevolution();
+    march_.setBeforeStep([this, from, c, t0, T](double t) {
+      const double s = std::clamp((t - t0) / T, 0.0, 1.0);
+      setControls(from + (3 * s * s - 2 * s * s * s) * (c - from));
+    });
     ++solves_;
     last_ = solvePeriodic(march_, popt_, [&](int k, const RevolutionOutputs& o) {
       if (on_rev_) on_rev_(k, o);
     });
+    march_.setBeforeStep({});
+    setControls(c);
     y.resize(static_cast<Eigen::Index>(trim_.targets.size()));
     for (std::size_t i = 0; i < trim_.targets.size(); ++i)
       y(static_cast<Eigen::Index>(i)) = targetValue(trim_.targets[i], last_.last);

@@ -60,15 +60,17 @@ bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe,
   bo.first_step = step_;
   bo.x_previous = &x_prev_;
   bo.t_end = static_cast<double>(step_ + steps_per_rev_) * dt_;
-  if (aero_)
-    bo.before_step = [&](double t, const Eigen::VectorXd& xp) {
+  bo.before_step = [&](double t, const Eigen::VectorXd& xp) {
+    if (before_step_) before_step_(t);
+    if (aero_) {
       const auto t0 = Clock::now();
       aero_->advanceInflow(dt_);
       const auto t1 = Clock::now();
       aero_->computeLoads(t, xp);
       stats_.inflow_s += seconds(t1 - t0);
       stats_.airloads_s += seconds(Clock::now() - t1);
-    };
+    }
+  };
   const long first = step_;
   const int nb = sys_.blades();
   Eigen::VectorXd xlast = x_;  // the previous converged state, for Ẋ

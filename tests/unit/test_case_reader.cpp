@@ -351,14 +351,14 @@ TEST_CASE("case reader: unknown key", "[unit]") {
   const InputError u = errorOf([&] { readCaseText(edit("omega_rad_s: 10.0", "omega: 10.0"), "u.yaml"); });
   checkError(u, "u.yaml", 7, "rotor.omega", "unknown key 'omega' (did you mean 'omega_rad_s'?)", "");
 
-  // Keys of later versions say so.
+  // Trim settings belong to a trim analysis; a periodic march has no end time.
   const InputError g =
       errorOf([&] { readCaseText(edit("rotor:\n", "trim: {max_iter: 3}\nrotor:\n"), "a.yaml"); });
-  checkError(g, "a.yaml", 6, "trim", "'trim' (trim) is not supported in this version", "");
+  checkError(g, "a.yaml", 6, "trim", "trim settings given but analysis.type is not 'trim'",
+             "analysis.type: trim");
   const InputError h =
       errorOf([&] { readCaseText(edit("  type: transient\n", "  type: trim\n"), "m.yaml"); });
-  checkError(h, "m.yaml", 3, "analysis.type", "'trim' is not supported in this version",
-             "static, transient or modes");
+  checkError(h, "m.yaml", 5, "analysis.t_end_s", "not used by a trim analysis", "periodic: {max_revolutions");
   const InputError i = errorOf(
       [&] { readCaseText(edit("  omega_rad_s: 10.0\n", "  omega_rad_s: 10.0\n  blades: 0\n"), "b.yaml"); });
   checkError(i, "b.yaml", 8, "rotor.blades", "out of range", "an integer >= 1");

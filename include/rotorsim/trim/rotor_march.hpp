@@ -65,6 +65,9 @@ public:
   /// last converged step).
   bool revolution(RevolutionOutputs& out, const StepObserver& observe = {}, bool record_sections = false);
 
+  /// Called before every step with its time (e.g. a control schedule); empty: nothing.
+  void setBeforeStep(std::function<void(double)> f) { before_step_ = std::move(f); }
+
   MarchSnapshot snapshot() const;
   void restore(const MarchSnapshot& s);
 
@@ -88,6 +91,7 @@ private:
   long step_ = 0;
   Eigen::VectorXd x_, x_prev_, x_start_, xdot_, xprev2_, config_weight_;
   std::vector<double> psi_, beta_, ct_;
+  std::function<void(double)> before_step_;
   Bdf2Result last_;
   MarchStatistics stats_;
 };

@@ -1,0 +1,51 @@
+# The seed's small-scale articulated rotor in hover in a wind tunnel (section V.B), trimmed to
+# C_T/sigma = 0.066 with the collective (Jacobian trim; cyclic stays 0 and the flapping is axisymmetric).
+# Uniform momentum inflow (the seed's hover used a free wake, which rotorsim does not have yet). Structure,
+# control system and aerodynamics as cases/seed_rotor_hover_uniform_1p3deg.yaml (properties ASSUMED there).
+# Cold start at collective 6 deg; outputs of the trimmed revolution: pitch_link.csv (mean and half
+# peak-to-peak in run.yaml), stations.csv (flap and lag at 70% span), harmonics.csv, trim.csv.
+schema_version: 1
+name: seed_rotor_hover_trim
+analysis:
+  type: trim
+  steps_per_rev: 360
+  initial_state: steady
+flight: {air_density_kg_m3: 1.225, speed_of_sound_m_s: 340.3, advance_ratio: 0.0, shaft_angle_deg: 0.0}
+rotor:
+  blades: 4
+  radius_m: 1.129
+  omega_rad_s: 199.38
+  root:
+    type: articulated
+    hinges:
+      - {type: flap, radius_m: 0.06}
+      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 5.0}
+      - {type: pitch, radius_m: 0.07}
+  control:
+    pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
+    swashplate: {phase_deg: 0.0}
+    controls: {collective_deg: 6.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
+  aero:
+    chord_m: 0.06
+    airfoil: {linear: {cl_alpha_per_rad: 5.73, alpha0_deg: 0.0, cd0: 0.01, cm0: 0.0}}
+    aero_centre_offset_m: 0.0
+    root_cutout_m: 0.2
+    tip_loss: prandtl
+  inflow: {model: uniform}
+  blade:
+    root_radius_m: 0.08
+    elements: 10
+    sections:
+      - r_m: 0.08
+        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]
+        mass_per_length_kg_m: 0.40
+        inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]
+output:
+  stations_r_over_R: [0.7]
+  every: 10
+trim:
+  targets: {CT_over_sigma: 0.066}
+  controls: [collective]
+  tol: {CT_over_sigma: 1.0e-5}
+  max_iter: 20
