@@ -1,0 +1,170 @@
+// The periodic march and the trim run path: a march resumed from a snapshot is bit-identical to an
+// uninterrupted one; a trimmed case run twice writes bit-identical files; a trim that cannot converge and a
+// march that is not periodic exit 3 naming the target / the change that is too large, with the best
+// revolution written. (The physics of the periodic response and of trim is checked against the rigid-blade
+// closed form in test_rigid_blade_trim.cpp.)
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "rotorsim/core/csv_table.hpp"
+#include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/simulation/rotor_builder.hpp"
+#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/solve/steady_solver.hpp"
+#include "rotorsim/trim/rotor_march.hpp"
+
+#ifndef ROTORSIM_TEST_OUTPUT_DIR
+#define ROTORSIM_TEST_OUTPUT_DIR "."
+#endif
+
+namespace fs = std::filesystem;
+using namespace rotorsim;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// A small 2-bladed articulated rotor in forward flight (μ = 0.15, uniform inflow), trimmed to C_T/σ and β1c.
+std::string smallRotor(const std::string& type, const std::string& extra_analysis = "",
+                       const std::string& trim = "  targets: {CT_over_sigma: 0.06, beta_1c_deg: 0.0}\n") {
+  std::string s =
+      "schema_version: 1\n"
+      "name: small\n"
+      "analysis:\n"
+      "  type: " +
+      type +
+      "\n"
+      "  steps_per_rev: 72\n" +
+      extra_analysis +
+      "flight: {advance_ratio: 0.15}\n"
+      "rotor:\n"
+      "  blades: 2\n"
+      "  omega_rad_s: 100.0\n"
+      "  root:\n"
+      "    type: articulated\n"
+      "    hinges: [{type: flap, radius_m: 0.05}, {type: lag, radius_m: 0.05, damper_Nms_per_rad: 5.0},"
+      " {type: pitch, radius_m: 0.06}]\n"
+      "  control:\n"
+      "    pitch_horn: {attach_m: [0.0, 0.03, 0.0]}\n"
+      "    pitch_link: {stiffness_N_m: 1.0e5, damping_Ns_m: 40.0, lower_end_m: [0.06, 0.03, -0.1]}\n"
+      "    controls: {collective_deg: 6.0}\n"
+      "  aero: {chord_m: 0.06, airfoil: {linear: {cl_alpha_per_rad: 5.73}}, root_cutout_m: 0.2}\n"
+      "  inflow: {model: uniform}\n"
+      "  blade:\n"
+      "    root_radius_m: 0.06\n"
+      "    length_m: 1.0\n"
+      "    elements: 4\n"
+      "    sections:\n"
+      "      - r_m: 0.06\n"
+      "        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]\n"
+      "        mass_per_length_kg_m: 0.4\n"
+      "        inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]\n"
+      "output: {stations_r_over_R: [0.7]}\n";
+  if (type == "trim") s += "trim:\n" + trim;
+  return s;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path outDir(const std::string& name) {
+  const fs::path d = fs::path(ROTORSIM_TEST_OUTPUT_DIR) / "periodic_trim" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("periodic march: a resumed march is bit-identical to an uninterrupted one", "[verification]") {
+  const CaseSpec spec = readCaseText(smallRotor("periodic"), "small.yaml");
+  const auto rotor = makeRotor(spec, spec.rotor.omega_rad_s);
+  auto lin = makeKluSolver();
+  NewtonOptions no;
+  NewtonSolver newton(*rotor, *lin, no);
+  RotorAerodynamics aero(spec.rotor, spec.flight, *rotor);
+  Eigen::VectorXd x0 = rotor->undeformedState(0.0, true);
+  REQUIRE(solveCoupledSteady(*rotor, aero, newton, x0, SteadyOptions{}).converged);
+  RotorMarch march(*rotor, newton, &aero, spec.analysis.steps_per_rev, spec.analysis.dt_s, true);
+  march.start(x0);
+  RevolutionOutputs o1, o2, o2b;
+  REQUIRE(march.revolution(o1));
+  const MarchSnapshot s1 = march.snapshot();
+  REQUIRE(march.revolution(o2));
+  const Eigen::VectorXd x2 = march.state();
+  REQUIRE(march.revolution(o1));  // move on, then come back
+  march.restore(s1);
+  REQUIRE(march.revolution(o2b));
+  CHECK(march.step() == 2 * spec.analysis.steps_per_rev);
+  CHECK((march.state() - x2).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(o2b.CT_over_sigma == o2.CT_over_sigma);
+  CHECK(o2b.beta1c == o2.beta1c);
+  CHECK(o2b.beta1s == o2.beta1s);
+}
+
+TEST_CASE("trim run: converges, and a repeat run writes bit-identical files", "[verification]") {
+  const CaseSpec spec = readCaseText(smallRotor("trim"), "small.yaml");
+  const fs::path a = outDir("repeat_a"), b = outDir("repeat_b");
+  const RunSummary ra = runCase(spec, a.string());
+  const RunSummary rb = runCase(spec, b.string());
+  INFO(ra.reason);
+  REQUIRE(ra.exit_code == 0);
+  REQUIRE(rb.exit_code == 0);
+  CHECK(ra.trim_iterations >= 1);
+  for (const char* f :
+       {"trim.csv", "harmonics.csv", "revolutions.csv", "tip.csv", "span.csv", "root_loads.csv", "hinges.csv",
+        "pitch_link.csv", "hub_loads.csv", "airloads.csv", "rotor.csv", "stations.csv"}) {
+    INFO(f);
+    const std::string ta = slurp(a / f);
+    CHECK(!ta.empty());
+    CHECK(ta == slurp(b / f));
+  }
+  // the achieved targets, from the trimmed revolution's own outputs
+  const CsvTable t = readCsvTable((a / "trim.csv").string());
+  const auto& last = t.rows.back();
+  CHECK(std::abs(last[static_cast<std::size_t>(t.column("CT_over_sigma"))] - 0.06) <= 1e-5);
+  CHECK(std::abs(last[static_cast<std::size_t>(t.column("beta_1c_deg"))]) <= 0.005);
+  CHECK(last[static_cast<std::size_t>(t.column("residual_norm"))] <= 1.0);
+  const CsvTable r = readCsvTable((a / "rotor.csv").string());
+  double mean = 0;
+  for (const auto& row : r.rows) mean += row[static_cast<std::size_t>(r.column("CT_over_sigma"))];
+  mean /= static_cast<double>(r.rows.size());  // output.every = 1: one row per step of the revolution
+  CHECK(r.rows.size() == 72);
+  CHECK(mean == Approx(last[static_cast<std::size_t>(t.column("CT_over_sigma"))]).epsilon(1e-12));
+  CHECK_THAT(slurp(a / "run.yaml"), Contains("output_pass_reproduces: true"));
+}
+
+TEST_CASE("trim run: failures exit 3 with the reason and the best revolution written", "[verification]") {
+  SECTION("trim iterations exhausted") {
+    const CaseSpec spec = readCaseText(
+        smallRotor("trim", "", "  targets: {CT_over_sigma: 0.06, beta_1c_deg: 0.0}\n  max_iter: 1\n"),
+        "s.yaml");
+    const fs::path d = outDir("trim_fail");
+    const RunSummary r = runCase(spec, d.string());
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.reason, Contains("trim failed: no convergence in 1 trim iterations"));
+    CHECK_THAT(r.reason, Contains("CT_over_sigma = "));
+    const std::string y = slurp(d / "run.yaml");
+    CHECK_THAT(y, Contains("status: failed"));
+    CHECK_THAT(y, Contains("converged: false"));
+    CHECK(readCsvTable((d / "trim.csv").string()).rows.size() == 2);
+    CHECK(readCsvTable((d / "tip.csv").string()).rows.size() == 2 * 72);
+  }
+  SECTION("not periodic within max_revolutions") {
+    const CaseSpec spec = readCaseText(
+        smallRotor("periodic", "  periodic: {max_revolutions: 2, tol_state: 1.0e-12}\n"), "p.yaml");
+    const fs::path d = outDir("periodic_fail");
+    const RunSummary r = runCase(spec, d.string());
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.reason, Contains("not periodic after 2 revolutions"));
+    CHECK_THAT(r.reason, Contains("largest state change: blade"));
+    CHECK(readCsvTable((d / "tip.csv").string()).rows.size() == 2 * 72);
+    CHECK(fs::exists(d / "harmonics.csv"));
+  }
+}
