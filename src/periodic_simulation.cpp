@@ -107,7 +107,6 @@ public:
       const double s = std::clamp((t - t0) / T, 0.0, 1.0);
       setControls(from + (3 * s * s - 2 * s * s * s) * (c - from));
     });
-    ++solves_;
     last_ = solvePeriodic(march_, popt_, [&](int k, const RevolutionOutputs& o) {
       if (on_rev_) on_rev_(k, o);
     });
@@ -136,9 +135,8 @@ public:
     setControls(v.controls);
   }
   const PeriodicResult& last() const { return last_; }
-  int solves() const { return solves_; }
+  /// Periodic solutions that reached max_revolutions (used as they were: the trim residual judges them).
   int notPeriodic() const { return not_periodic_; }
-  int solveIndex() const { return solves_; }
 
 private:
   struct Saved {
@@ -154,7 +152,7 @@ private:
   PeriodicResult last_;
   Eigen::VectorXd controls_;
   Saved base_, best_;
-  int solves_ = 0, not_periodic_ = 0;
+  int not_periodic_ = 0;
 };
 
 void writeHarmonicSinks(Outputs& out, AeroOutputs* aout, HarmonicCollector& coll, int blades) {
@@ -489,7 +487,9 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
     y << "trim:\n  converged: " << (trim_result.converged ? "true" : "false") << "\n";
     y << "  iterations: " << trim_result.iterations << "\n  best_iteration: " << trim_result.best.iteration
       << "\n  periodic_solutions: " << trim_result.periodic_solutions
-      << "\n  jacobian_builds: " << trim_result.jacobian_builds << "\n  revolutions: " << st.revolutions
+      << "\n  jacobian_builds: " << trim_result.jacobian_builds
+      << "\n  periodic_solutions_at_max_revolutions: " << plant->notPeriodic()
+      << "\n  revolutions: " << st.revolutions
       << "\n  residual_norm: " << trim_result.best.residual_norm << "  # max |achieved - target| / tol\n";
     y << "  controls:\n";
     if (swash)
