@@ -489,8 +489,8 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
       << "\n  periodic_solutions: " << trim_result.periodic_solutions
       << "\n  jacobian_builds: " << trim_result.jacobian_builds
       << "\n  periodic_solutions_at_max_revolutions: " << plant->notPeriodic()
-      << "\n  revolutions: " << st.revolutions
-      << "\n  residual_norm: " << trim_result.best.residual_norm << "  # max |achieved - target| / tol\n";
+      << "\n  revolutions: " << st.revolutions << "\n  residual_norm: " << trim_result.best.residual_norm
+      << "  # max |achieved - target| / tol\n";
     y << "  controls:\n";
     if (swash)
       y << "    height_m: " << cv(0) << "\n    tilt_cos_deg: " << cv(1) / kDeg
