@@ -20,7 +20,8 @@
 //   marchToPeriodic                     time integration to the periodic state (RK4, or BDF2 with airloads
 //                                       from the extrapolated state as rotorsim's loose coupling), of (F1) or
 //                                       of the large-angle model below, for independent checks and for
-//                                       measuring the idealisation's model error; marchTrim trims it.
+//                                       measuring the idealisation's model error; marchTrim trims it;
+//   linkPitch                           the feathering a pitch link gives at flap β (second-order coupling).
 // Large-angle model (the rigid-blade limit of rotorsim's lifting line, docs/case-format.md): flap kinematics
 // exact (section at r(cos β, 0, sin β) in the rotating frame), 2-D section flow in the blade's normal plane
 // (radial component not loaded), exact inflow angle and angle of attack α = atan2 over ±180° with the linear
@@ -159,8 +160,8 @@ inline RadialQuadrature gaussElements(int elements, int points, double r0 = 0.0,
   return q;
 }
 
-// ---- exact periodic solution of (F1) by harmonic balance
-// ---------------------------------------------------- (F1) is linear with periodic coefficients:
+// ---- exact periodic solution of (F1) by harmonic balance ------------------------------------------------
+// (F1) is linear with periodic coefficients:
 //   β** + D(ψ) β* + (1 + S(ψ)) β = F(ψ),                                                            (P1)
 //   D = (γ/2) ∫ r² u_T dr,  S = (γ/2) μ cos ψ ∫ r u_T dr,  F = (γ/2) ∫ r (u_T² θ − λ u_T) dr,
 // the radial integrals by 4-point Gauss–Legendre (exact: the integrands are polynomials of degree ≤ 4 in r).
@@ -196,21 +197,22 @@ inline double pitch(const Rotor& p, const Controls& c, double r, double psi) {
   return c.theta0 + p.theta_tw * r + c.theta1c * std::cos(psi) + c.theta1s * std::sin(psi);
 }
 
-/// Small-angle normal airload f = u_T² θ − u_P u_T of (F1).
-inline double smallAngleLoad(const Rotor& p, const Controls& c, double r, double psi, double beta,
-                             double beta_star) {
+/// Small-angle normal airload f = u_T² θ − u_P u_T of (F1); θ = θ_b + θ_tw r with θ_b the pitch at the
+/// bearing.
+inline double smallAngleLoad(const Rotor& p, double r, double psi, double beta, double beta_star,
+                             double theta_b) {
   const double ut = r + p.mu * std::sin(psi);
   const double up = p.lambda + r * beta_star + p.mu * beta * std::cos(psi);
-  return ut * ut * pitch(p, c, r, psi) - up * ut;
+  return ut * ut * (theta_b + p.theta_tw * r) - up * ut;
 }
 
 /// Large-angle normal airload f = U u_T α of (F3), in the blade-normal direction.
-inline double largeAngleLoad(const Rotor& p, const Controls& c, double r, double psi, double beta,
-                             double beta_star) {
+inline double largeAngleLoad(const Rotor& p, double r, double psi, double beta, double beta_star,
+                             double theta_b) {
   const double cb = std::cos(beta), sb = std::sin(beta);
   const double ut = r * cb + p.mu * std::sin(psi);
   const double up = p.lambda * cb + p.mu * sb * std::cos(psi) + r * beta_star;
-  const double th = pitch(p, c, r, psi);
+  const double th = theta_b + p.theta_tw * r;
   const double alpha =
       std::atan2(ut * std::sin(th) - up * std::cos(th), ut * std::cos(th) + up * std::sin(th));
   return std::hypot(ut, up) * ut * alpha;
@@ -262,7 +264,7 @@ inline PeriodicFlap periodicSolution(const Rotor& p, const Controls& c, int K = 
   for (int j = 0; j < M; ++j) {
     const double psi = 2 * M_PI * j / M, be = s.beta(psi), bs = s.betaStar(psi);
     for (std::size_t g = 0; g < q.r.size(); ++g)
-      ct += q.w[g] * detail::smallAngleLoad(p, c, q.r[g], psi, be, bs);
+      ct += q.w[g] * detail::smallAngleLoad(p, q.r[g], psi, be, bs, detail::pitch(p, c, 0.0, psi));
   }
   s.ct_over_sigma = p.a / 2 * ct / M;
   return s;
@@ -296,8 +298,38 @@ inline Controls exactTrim(const Rotor& p, const TrimTargets& t, int K = 16) {
   return {x(0), x(1), x(2)};
 }
 
-// ---- time integration to the periodic state
-// ------------------------------------------------------------------
+// ---- time integration to the periodic state -------------------------------------------------------------
+
+/// Feathering through a pitch link, as rotorsim's control system with the flap hinge and the pitch bearing on
+/// the axis (flap inboard), the horn point P at h a2 from the bearing at zero pitch and a link of length L
+/// hanging vertically from it to the lower end C, which the controls raise by h sin θ_c (the horn's lift when
+/// the unflapped blade is pitched by θ_c). A flap β (about −a2) and a pitch θ (about the flapped blade axis)
+/// put the horn at P = h (−sin θ sin β, cos θ, sin θ cos β), and a rigid link keeps |P − C| = L with
+/// C = (0, h, h sin θ_c − L):
+///   (h sin θ sin β)² + h² (1 − cos θ)² + (h sin θ cos β − h sin θ_c + L)² = L².                    (L1)
+/// So θ ≠ θ_c at second order: θ ≈ asin(sin θ_c / cos β) for a long link (the horn's lift shrinks by cos β),
+/// less ≈ h (1 − cos θ)²/(2L) from the link's tilt. Lengths relative to R; horn = 0: θ = θ_c (ideal).
+struct PitchLink {
+  double horn = 0.0, length = 0.0;
+};
+
+/// θ solving (L1) by Newton from θ_c (or θ_c when link.horn = 0).
+inline double linkPitch(const PitchLink& link, double theta_c, double beta) {
+  if (link.horn == 0.0) return theta_c;
+  const double h = link.horn, L = link.length, sb = std::sin(beta), cb = std::cos(beta);
+  double th = theta_c;
+  for (int it = 0; it < 50; ++it) {
+    const double s = std::sin(th), c = std::cos(th);
+    // P − C = (px, py, L + d); |P − C|² − L² = px² + py² + d (d + 2L), free of cancellation for L ≫ h
+    const double px = -h * s * sb, py = h * c - h, d = h * s * cb - h * std::sin(theta_c);
+    const double f = px * px + py * py + d * (d + 2 * L);
+    const double df = 2 * (px * (-h * c * sb) + py * (-h * s) + (d + L) * (h * c * cb));
+    const double step = f / df;
+    th -= step;
+    if (std::abs(step) < 1e-16) break;
+  }
+  return th;
+}
 
 enum class Model {
   SmallAngle,  // (F1)–(F2)
@@ -306,8 +338,8 @@ enum class Model {
 enum class Scheme {
   Rk4,           // classical Runge–Kutta on (β, β*), the airload evaluated at every stage
   Bdf2Predicted  // rotorsim's loose coupling: BDF2 on (β, β*) with the airload of step n+1 evaluated at the
-                 // predictor 2y_n − y_{n−1} (backward Euler and the current state on the first step) and
-                 // held; the centrifugal term implicit (scalar Newton)
+                 // predictor 2y_n − y_{n−1} of the state and of the pitch, 2θ_n − θ_{n−1} (on the first step
+                 // backward Euler and the current state), and held; the centrifugal term implicit
 };
 
 struct MarchOptions {
@@ -315,6 +347,7 @@ struct MarchOptions {
   Scheme scheme = Scheme::Rk4;
   int steps_per_rev = 720;
   RadialQuadrature quadrature;  // empty: 20 elements × 4 Gauss points over r_c … 1
+  PitchLink link;               // default: the pitch is θ_c exactly
   double tol = 1e-13;           // periodicity: |Δβ| + |Δβ*| over one revolution at ψ = 0
   int max_revolutions = 400;
   int harmonics = 4;  // harmonics returned
@@ -322,7 +355,8 @@ struct MarchOptions {
 
 struct MarchResult {
   std::vector<double> cos, sin;  // β harmonics n = 0 … harmonics of the last revolution (cos[0] = β0)
-  double ct_over_sigma = 0.0;    // mean over the last revolution
+  std::vector<double> pitch_cos, pitch_sin;  // the same for the pitch at the bearing θ_b
+  double ct_over_sigma = 0.0;                // mean over the last revolution
   int revolutions = 0;
   double periodicity = 0.0;  // |Δβ| + |Δβ*| of the last revolution
   bool converged = false;
@@ -337,31 +371,33 @@ inline MarchResult marchToPeriodic(const Rotor& p, const Controls& c, const Marc
                                    Eigen::Vector2d start) {
   const RadialQuadrature q = o.quadrature.r.empty() ? gaussElements(20, 4, p.root_cutout, 1.0) : o.quadrature;
   const bool large = o.model == Model::LargeAngle;
-  auto load = [&](double r, double psi, double be, double bs) {
-    return large ? detail::largeAngleLoad(p, c, r, psi, be, bs)
-                 : detail::smallAngleLoad(p, c, r, psi, be, bs);
+  auto pitch = [&](double psi, double be) { return linkPitch(o.link, detail::pitch(p, c, 0.0, psi), be); };
+  auto load = [&](double r, double psi, double be, double bs, double th) {
+    return large ? detail::largeAngleLoad(p, r, psi, be, bs, th)
+                 : detail::smallAngleLoad(p, r, psi, be, bs, th);
   };
-  auto moment = [&](double psi, const Eigen::Vector2d& y) {  // (γ/2) ∫ r f dr
+  auto moment = [&](double psi, const Eigen::Vector2d& y, double th) {  // (γ/2) ∫ r f dr
     double m = 0;
-    for (std::size_t g = 0; g < q.r.size(); ++g) m += q.w[g] * q.r[g] * load(q.r[g], psi, y(0), y(1));
+    for (std::size_t g = 0; g < q.r.size(); ++g) m += q.w[g] * q.r[g] * load(q.r[g], psi, y(0), y(1), th);
     return p.gamma / 2 * m;
   };
-  auto thrust = [&](double psi, const Eigen::Vector2d& y) {  // ∫ f dr (× cos β in (F3))
+  auto thrust = [&](double psi, const Eigen::Vector2d& y, double th) {  // ∫ f dr (× cos β in (F3))
     double t = 0;
-    for (std::size_t g = 0; g < q.r.size(); ++g) t += q.w[g] * load(q.r[g], psi, y(0), y(1));
+    for (std::size_t g = 0; g < q.r.size(); ++g) t += q.w[g] * load(q.r[g], psi, y(0), y(1), th);
     return large ? t * std::cos(y(0)) : t;
   };
   auto spring = [&](double be) { return large ? std::sin(be) * std::cos(be) : be; };  // centrifugal term
   auto dspring = [&](double be) { return large ? std::cos(2 * be) : 1.0; };
   auto rhs = [&](double psi, const Eigen::Vector2d& y) {
-    return Eigen::Vector2d(y(1), moment(psi, y) - spring(y(0)));
+    return Eigen::Vector2d(y(1), moment(psi, y, pitch(psi, y(0))) - spring(y(0)));
   };
   const int N = o.steps_per_rev;
   const double h = 2 * M_PI / N;
   MarchResult res;
   Eigen::Vector2d y = start, y_prev = start;  // BDF2 history
+  double th = pitch(0.0, start(0)), th_prev = th;
   long step = 0;
-  std::vector<double> psis(N), betas(N), cts(N);
+  std::vector<double> psis(N), betas(N), pitches(N), cts(N);
   for (int rev = 1; rev <= o.max_revolutions; ++rev) {
     const Eigen::Vector2d y_start = y;
     for (int k = 1; k <= N; ++k, ++step) {
@@ -377,7 +413,7 @@ inline MarchResult marchToPeriodic(const Rotor& p, const Controls& c, const Marc
         const double ch = first ? 1.0 : 1.5;
         const Eigen::Vector2d hist = first ? y : Eigen::Vector2d(2.0 * y - 0.5 * y_prev);
         const Eigen::Vector2d pred = first ? y : Eigen::Vector2d(2.0 * y - y_prev);
-        const double m = moment(psi1, pred);
+        const double m = moment(psi1, pred, first ? th : 2.0 * th - th_prev);
         // ch β = hist_β + h β*,  ch β* = hist_β* + h (m − g(β))  →  scalar Newton in β
         double be = pred(0);
         for (int it = 0; it < 50; ++it) {
@@ -390,9 +426,12 @@ inline MarchResult marchToPeriodic(const Rotor& p, const Controls& c, const Marc
         y_prev = y;
         y = Eigen::Vector2d(be, (hist(1) + h * (m - spring(be))) / ch);
       }
+      th_prev = th;
+      th = pitch(psi1, y(0));
       psis[k - 1] = psi1;
       betas[k - 1] = y(0);
-      cts[k - 1] = thrust(psi1, y);
+      pitches[k - 1] = th;
+      cts[k - 1] = thrust(psi1, y, th);
     }
     res.revolutions = rev;
     res.periodicity = (y - y_start).cwiseAbs().sum();
@@ -401,15 +440,16 @@ inline MarchResult marchToPeriodic(const Rotor& p, const Controls& c, const Marc
       break;
     }
   }
-  res.cos.assign(o.harmonics + 1, 0.0);
-  res.sin.assign(o.harmonics + 1, 0.0);
+  for (auto* v : {&res.cos, &res.sin, &res.pitch_cos, &res.pitch_sin}) v->assign(o.harmonics + 1, 0.0);
   double ct = 0;
   for (int k = 0; k < N; ++k) {
     ct += cts[k] / N;
     for (int n = 0; n <= o.harmonics; ++n) {
-      const double f = n == 0 ? 1.0 / N : 2.0 / N;
-      res.cos[n] += f * betas[k] * std::cos(n * psis[k]);
-      res.sin[n] += f * betas[k] * std::sin(n * psis[k]);
+      const double f = n == 0 ? 1.0 / N : 2.0 / N, cn = std::cos(n * psis[k]), sn = std::sin(n * psis[k]);
+      res.cos[n] += f * betas[k] * cn;
+      res.sin[n] += f * betas[k] * sn;
+      res.pitch_cos[n] += f * pitches[k] * cn;
+      res.pitch_sin[n] += f * pitches[k] * sn;
     }
   }
   res.ct_over_sigma = p.a / 2 * ct;

@@ -204,10 +204,10 @@ TEST_CASE("Rigid flap reference: the large-angle model tends to the linear one a
 }
 
 TEST_CASE("Rigid flap reference: BDF2 with predicted airloads converges at second order", "[unit]") {
-  // rotorsim's time scheme on the linear model (F1) against its exact periodic solution at 180, 360 and 720
-  // steps per revolution (μ = 0.1, θ0 = 9°, θ_tw = −6°, cyclic 1.5°, −1°): second order, observed 1.98–2.02;
-  // at 360 steps the error is −1.26e-5 rad in β1c, −9.9e-6 rad in β1s, −1.4e-9 in β0 and −4e-9 in C_T/σ.
-  // Checked: order 2 ± 0.15 for β1c, β1s.
+  // rotorsim's time scheme (airloads at the predicted state and pitch) on the linear model (F1) against its
+  // exact periodic solution at 180, 360 and 720 steps per revolution (μ = 0.1, θ0 = 9°, θ_tw = −6°, cyclic
+  // 1.5°, −1°): second order, observed 1.99–2.07; at 360 steps the error is −7.3e-6 rad in β1c, −1.8e-6 rad
+  // in β1s, −2.6e-7 in β0 and −4e-9 in C_T/σ. Checked: order 2 ± 0.15 for β1c, β1s.
   const Rotor p = rotor(0.1, 0.125, -6.0 * kDeg);
   const Controls c = fixedControls(p.theta_tw);
   const FlapResponse e = periodicSolution(p, c).firstHarmonics();
@@ -228,4 +228,29 @@ TEST_CASE("Rigid flap reference: BDF2 with predicted airloads converges at secon
     CHECK(std::log2(err[k].beta1c / err[k + 1].beta1c) == Approx(2.0).margin(0.15));
     CHECK(std::log2(err[k].beta1s / err[k + 1].beta1s) == Approx(2.0).margin(0.15));
   }
+}
+
+TEST_CASE("Rigid flap reference: the pitch link's second-order pitch-flap coupling", "[unit]") {
+  // (L1) solved by Newton keeps the link length to round-off. Expanding (L1) for h ≪ L:
+  //   θ = asin(sin θ_c / cos β) − [(h sin θ sin β)² + h² (1 − cos θ)²] / (2 L h cos θ cos β) + O(h²/L²)
+  // (the horn's lift h sin θ cos β must equal h sin θ_c, less the link's tilt); with L = 50 h the remainder
+  // is observed ≤ 6e-7 of the tilt term (θ_c ≤ 0.2): checked to 1e-4 of it.
+  for (double tc : {0.02, 0.1, 0.2})
+    for (double be : {0.0, 0.03, -0.05}) {
+      const PitchLink link{0.05, 0.5};
+      const double th = linkPitch(link, tc, be), h = link.horn, L = link.length;
+      const Eigen::Vector3d P(-h * std::sin(th) * std::sin(be), h * std::cos(th),
+                              h * std::sin(th) * std::cos(be));
+      const Eigen::Vector3d C(0.0, h, h * std::sin(tc) - L);
+      INFO("theta_c " << tc << ", beta " << be << ": theta " << th);
+      CHECK(std::abs((P - C).norm() - L) < 1e-15);
+      const PitchLink longer{0.05, 2.5};
+      const double tl = linkPitch(longer, tc, be), base = std::asin(std::sin(tc) / std::cos(be));
+      const double tilt =
+          -(std::pow(h * std::sin(tl) * std::sin(be), 2) + std::pow(h * (1 - std::cos(tl)), 2)) /
+          (2 * longer.length * h * std::cos(tl) * std::cos(be));
+      INFO("long link: theta " << tl << ", asin(sin theta_c / cos beta) " << base << ", tilt term " << tilt);
+      CHECK(std::abs(tl - base - tilt) < 1e-4 * std::abs(tilt) + 1e-15);
+    }
+  CHECK(linkPitch({}, 0.1, 0.05) == 0.1);  // no link: the commanded pitch
 }
