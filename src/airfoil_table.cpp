@@ -226,7 +226,13 @@ void AirfoilTable::evalCoefficient(int k, double a, double mach, double out[3]) 
 AirfoilTable::Sample AirfoilTable::sampleUnwrapped(double a, double mach) const {
   Sample s;
   if (kind_ == Kind::Linear) {
-    s.value = {linear_.cl_alpha_per_rad * (a - linear_.alpha0_rad), linear_.cd0, linear_.cm0};
+    // reverse flow (|α| > 90°): the trailing edge leads; lift is linear in the angle to the reversed chord,
+    // α ∓ π, with the camber mirrored (zero lift at −α0): cl = a (α ∓ π + α0)
+    const double hp = 0.5 * std::numbers::pi;
+    const double cl = a > hp    ? linear_.cl_alpha_per_rad * (a - std::numbers::pi + linear_.alpha0_rad)
+                      : a < -hp ? linear_.cl_alpha_per_rad * (a + std::numbers::pi + linear_.alpha0_rad)
+                                : linear_.cl_alpha_per_rad * (a - linear_.alpha0_rad);
+    s.value = {cl, linear_.cd0, linear_.cm0};
     s.d_dalpha = {linear_.cl_alpha_per_rad, 0.0, 0.0};
     return s;
   }
@@ -668,11 +674,18 @@ void writeTable(std::ostream& out, const AirfoilTable& t) {
     out << "# cl = cl_alpha_per_rad * (alpha - alpha0), cd = cd0, cm = cm0, with cl_alpha_per_rad = "
         << num(l.cl_alpha_per_rad) << ", alpha0_deg = " << num(l.alpha0_rad * 180.0 / kPi)
         << ", cd0 = " << num(l.cd0) << ", cm0 = " << num(l.cm0) << "\n";
-    out << "# not meant for reverse flow or stall; rows: the formula at -180, 0 and 180 deg\n";
+    out << "# reverse flow (|alpha| > 90 deg): cl = cl_alpha_per_rad * (alpha -+ 180 deg + alpha0); no "
+           "stall; "
+           "rows: the formula at -180, 0, 180 deg and on both sides of +-90 deg (1e-4 deg apart)\n";
     out << "alpha_deg,cl,cd,cm\n";
-    for (double a : {-180.0, 0.0, 180.0})
-      out << num(a) << "," << num(l.cl_alpha_per_rad * (degToRad(a) - l.alpha0_rad)) << "," << num(l.cd0)
-          << "," << num(l.cm0) << "\n";
+    const double a = l.cl_alpha_per_rad, a0 = l.alpha0_rad;
+    const auto cl = [&](double deg_) {
+      const double x = degToRad(deg_);
+      return std::abs(deg_) > 90.0 ? a * (x - std::copysign(kPi, x) + a0) : a * (x - a0);
+    };
+    for (double d : {-180.0, -90.0001, -89.9999, 0.0, 89.9999, 90.0001, 180.0})
+      out << num(d) << "," << num(d == 180.0 ? cl(-180.0) : cl(d)) << "," << num(l.cd0) << "," << num(l.cm0)
+          << "\n";
     return;
   }
 

@@ -22,6 +22,20 @@ struct RotorAerodynamics::InflowModel {
 };
 
 namespace {
+// Gauss–Legendre points and weights on [0, 1]
+const double gx[5][5] = {
+    {0.5},
+    {0.2113248654051871, 0.7886751345948129},
+    {0.1127016653792583, 0.5, 0.8872983346207417},
+    {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263},
+    {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320}};
+const double gw[5][5] = {
+    {1.0},
+    {0.5, 0.5},
+    {0.2777777777777778, 0.4444444444444444, 0.2777777777777778},
+    {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269},
+    {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832, 0.1184634425280945}};
+
 template <class M>
 struct InflowAdapter final : RotorAerodynamics::InflowModel {
   M m;
@@ -91,6 +105,15 @@ RotorAerodynamics::RotorAerodynamics(const RotorSpec& rotor, const FlightSpec& f
       break;
     }
   }
+  {  // pretwist of each Gauss point relative to its element centre (the same mesh for every blade)
+    const BeamModel& m = sys_.blade(0).model();
+    const int ng = rotor.aero.gauss_points;
+    for (int i = 0; i < m.n; ++i)
+      for (int g = 0; g < ng; ++g) {
+        const double rg = m.root_radius + m.node_x[i] + gx[ng - 1][g] * m.el[i].h;
+        gauss_twist_.push_back(twistFrame(twistAt(rotor.blade, rg) - twistAt(rotor.blade, m.el[i].r_centre)));
+      }
+  }
   nodal_.resize(static_cast<std::size_t>(sys_.blades()));
   for (int m = 0; m < sys_.blades(); ++m)
     nodal_[static_cast<std::size_t>(m)].assign(static_cast<std::size_t>(sys_.blade(m).elements() + 1),
@@ -134,19 +157,6 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
   if (record) records_.clear();
   Eigen::Vector3d F_H = Eigen::Vector3d::Zero(), M_H = Eigen::Vector3d::Zero();
   double sec_power = 0;
-  // Gauss–Legendre points on [0, 1]
-  static const double gx[5][5] = {
-      {0.5},
-      {0.2113248654051871, 0.7886751345948129},
-      {0.1127016653792583, 0.5, 0.8872983346207417},
-      {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263},
-      {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320}};
-  static const double gw[5][5] = {
-      {1.0},
-      {0.5, 0.5},
-      {0.2777777777777778, 0.4444444444444444, 0.2777777777777778},
-      {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269},
-      {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832, 0.1184634425280945}};
   const int ng = a.gauss_points;
   for (int m = 0; m < sys_.blades(); ++m) {
     BeamSystem& b = sys_.blade(m);
@@ -183,11 +193,15 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
           const Eigen::Vector3d wa = C * w;
           F = prandtlTipLoss(rotor_.blades, rbar, std::atan2(-wa(2), std::max(-wa(1), 1e-12)));
         }
-        const auto sl = sectionAirloads(w, rho, sound, chordAt(rg), a.ac_offset_m, F,
+        // the section at the Gauss point carries its own pretwist: frame g = B rotated about B1 by
+        // Δβ = twist(r_g) − twist(r_centre) (the element's frame B has the centre's twist)
+        const Eigen::Matrix3d& Tg = gauss_twist_[static_cast<std::size_t>(i * ng + g)];
+        const auto sl = sectionAirloads(Tg.transpose() * w, rho, sound, chordAt(rg), a.ac_offset_m, F,
                                         [this, rg](double al, double ma, double& cl, double& cd, double& cm) {
                                           coefficients(rg, al, ma, cl, cd, cm);
                                         });
-        const Eigen::Vector3d fa = C * sl.force_B, ma = C * sl.moment_B;
+        const Eigen::Vector3d fB = Tg * sl.force_B, mB = Tg * sl.moment_B;
+        const Eigen::Vector3d fa = C * fB, ma = C * mB;
         const double wgt = gw[ng - 1][g] * el.h;
         nodal[static_cast<std::size_t>(i)].head<3>() += wgt * (1 - xi) * fa;
         nodal[static_cast<std::size_t>(i)].tail<3>() += wgt * (1 - xi) * ma;
@@ -200,7 +214,7 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
         const Eigen::Vector3d rH(c * ra(0) - s * ra(1), s * ra(0) + c * ra(1), ra(2));
         F_H += wgt * fH;
         M_H += wgt * (mH + rH.cross(fH));
-        sec_power -= wgt * (sl.force_B.dot(Vg) + sl.moment_B.dot(vw.tail<3>()));
+        sec_power -= wgt * (fB.dot(Vg) + mB.dot(vw.tail<3>()));
         if (record) {
           SectionRecord rec;
           rec.blade = m + 1;

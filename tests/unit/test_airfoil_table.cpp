@@ -489,6 +489,11 @@ TEST_CASE("Linear airfoil: cl = a (alpha - alpha0) exactly, constant cd and cm",
   }
   CHECK(t.eval(0.1, 0.0).cl == t.eval(0.1, 0.9).cl);                              // Mach-independent
   CHECK(t.eval(0.1 + 2 * kPi, 0.0).cl == Approx(a * (0.1 - a0)).epsilon(1e-12));  // wrapped
+  // reverse flow: linear in the angle to the reversed chord, camber mirrored (zero lift at π − α0)
+  CHECK(t.eval(kPi - 0.1, 0.3).cl == Approx(a * (-0.1 + a0)).epsilon(1e-12));
+  CHECK(t.eval(-kPi + 0.2, 0.3).cl == Approx(a * (0.2 + a0)).epsilon(1e-12));
+  CHECK(std::abs(t.eval(kPi - a0, 0.3).cl) < 1e-12);
+  CHECK(t.derivative_alpha(kPi - 0.1, 0.3).cl == a);
   CHECK_THROWS_AS(linearAirfoil(std::nan(""), 0.0, 0.01, 0.0), std::invalid_argument);
 }
 
@@ -568,7 +573,7 @@ TEST_CASE("writeTable: the table actually used reads back as the same interpolan
     const AirfoilTable t = linearAirfoil(6.2, deg(1.0), 0.009, -0.004);
     std::ostringstream os;
     writeTable(os, t);
-    CHECK_THAT(os.str(), Contains("not meant for reverse flow"));
+    CHECK_THAT(os.str(), Contains("reverse flow (|alpha| > 90 deg)"));
     const AirfoilTable back = readCsvPolar(scratchFile("linear_written.csv", os.str()));
     for (double a : {-170.0, -10.0, 0.0, 3.0, 12.0, 179.0})
       requireClose(back.eval(deg(a), 0.5), t.eval(deg(a), 0.5), 1e-12);

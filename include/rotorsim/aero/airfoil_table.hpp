@@ -136,8 +136,9 @@ AirfoilTable readC81(const std::string& path);
 AirfoilTable readCsvPolar(const std::string& path);
 
 /// The linear model: cl = cl_alpha (alpha - alpha0), cd = cd0, cm = cm0, exactly, with alpha wrapped to
-/// [-pi, pi) first (so cl jumps at +-180 deg). For attached flow only: it is NOT meant for reverse flow or
-/// stall. Throws std::invalid_argument for non-finite parameters.
+/// [-pi, pi) first; in reverse flow (|alpha| > pi/2, trailing edge first) cl = cl_alpha (alpha -+ pi +
+/// alpha0), linear in the angle to the reversed chord (cl jumps at +-90 deg). No stall. Throws
+/// std::invalid_argument for non-finite parameters.
 AirfoilTable linearAirfoil(double cl_alpha_per_rad, double alpha0_rad, double cd0, double cm0);
 
 /// Writes the table actually used as a CSV that readCsvPolar reads back: '#' comment lines (name, source,

@@ -5,7 +5,9 @@
 //   C(t) = C0 + Δz(t) a3,
 // either from pitch controls θ_c(ψ_C) = θ0 + θ1c cos ψ_C + θ1s sin ψ_C converted through the nominal linkage
 // (Δz = vertical displacement of P when the blade is pitched rigidly by θ_c about the pitch axis, so a rigid
-// link gives exactly θ_c), or from the swashplate's height and tilts: Δz = h + r_C (α_c cos ψ_C + α_s sin
+// link gives exactly θ_c when the blade does not flap or lag; flapping lifts the horn by about h sin θ cos β,
+// so a rigid link then holds θ ≈ asin(sin θ_c / cos β), plus the kinematic pitch–flap coupling of a horn
+// point off the flap axis), or from the swashplate's height and tilts: Δz = h + r_C (α_c cos ψ_C + α_s sin
 // ψ_C). ψ_C = ψ_m + phase is the azimuth of the lower end.
 #pragma once
 #include <Eigen/Geometry>

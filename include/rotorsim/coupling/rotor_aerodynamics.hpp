@@ -7,6 +7,7 @@
 //   air velocity (hub frame H, shaft fixed, wind tunnel):       V_air = μΩR (1, 0, tan αs) − λ_c ΩR e_z
 //                                                                − λ_i(r̄, ψ_m) ΩR e_z   (induced, down)
 //   relative air velocity in B:   w = C^{Ba} R_z(−ψ_m) V_air − V_g;  loads: aero/lifting_line_section.hpp
+//   in the Gauss point's own section frame (B turned about B1 by its pretwist relative to the element centre)
 //   consistent nodal loads ∫ N∓ (C f_B, C m_B) dx by Gauss quadrature; Prandtl tip loss optional.
 // Rotor totals (hub frame H): thrust T = Σ F_z, torque Q = −Σ (r × F)_z (ccw), power P = QΩ,
 // C_T = T/(ρA(ΩR)²), C_P = P/(ρA(ΩR)³), σ = N c̄/(πR) with c̄ the mean chord over the lifting span.
@@ -83,6 +84,7 @@ private:
   RotorTotals totals_;
   std::vector<SectionRecord> records_;
   std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> nodal_;
+  std::vector<Eigen::Matrix3d> gauss_twist_;  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
   AirfoilDistribution airfoils_;  // one station for a single airfoil
   std::shared_ptr<InflowModel> inflow_;
 };
