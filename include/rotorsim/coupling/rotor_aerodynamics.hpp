@@ -85,7 +85,7 @@ private:
   std::vector<SectionRecord> records_;
   std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> nodal_;
   std::vector<Eigen::Matrix3d> gauss_twist_;  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
-  AirfoilDistribution airfoils_;  // one station for a single airfoil
+  AirfoilDistribution airfoils_;              // one station for a single airfoil
   std::shared_ptr<InflowModel> inflow_;
 };
 
