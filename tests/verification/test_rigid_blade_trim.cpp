@@ -8,11 +8,10 @@
 // stiff untwisted blade (8 elements, 3 Gauss points; EI ≥ 1e7: elastic flap frequency ~8e4 rad/s, so elastic
 // effects ~(Ω/ω)² ≈ 2e-6 relative; EA = 1e9: centrifugal stretch ~2e-6), section inertias 1e-8 with i22 = i33
 // (no propeller moment), no inflow model: the uniform inflow λ = 0.015 is the climb speed λΩR, μ = 0.1,
-// shaft vertical. Root cutout 0.125 R ≥ μR on an element boundary: no reverse flow, where rotorsim's linear
-// airfoil evaluates c_l = a α at α near ±180° (c_l ≈ ∓aπ), unlike the linear theory's signed-u_T lift: with
-// no cutout C_T/σ comes out 0.61% above the linear theory at the periodic test's controls (rotorsim and the
-// large-angle reference agree on it to 3e-6 relative). The reference uses the same cutout (its closed form
-// has the cutout moments I_k; at r_c = 0 it reduces to Johnson's formulas).
+// shaft vertical. Root cutout 0.125 R ≥ μR on an element boundary: no reverse flow, which the linear theory's
+// signed-u_T lift and rotorsim's reverse-flow airfoil (lift linear in the angle to the reversed chord) treat
+// differently. The reference uses the same cutout (its closed form has the cutout moments I_k; at r_c = 0 it
+// reduces to Johnson's formulas).
 //
 // Known model differences between rotorsim's rig and the linear theory, each modelled in the "rotorsim-limit"
 // reference (large-angle model (F3) + pitch link (L1) + BDF2 with predicted airloads, same radial
@@ -23,9 +22,8 @@
 //  - pitch link: the horn's lift is h sin θ cos β, so a rigid link gives θ ≈ asin(sin θ_c / cos β) (+3e-3° on
 //    θ0 here), less the link's tilt.
 //  - exact inflow angle, sin β cos β and cos β (φ², β² ~ 1e-3 relative); BDF2's time error at 360 steps/rev.
-// The blade is untwisted: rotorsim evaluates each element's airloads with the section pitch of the element
-// centre (piecewise-constant twist), an O(h²) error that with θ_tw = −6° and 8 elements adds 0.73% to
-// C_T/σ and 1% to β0 (measured; it falls 4× at 16 elements) — reported, not part of this test.
+// A linearly twisted blade (θ_tw = −8°) checks that every Gauss point carries its own pretwist
+// (element-centre twist, as rotorsim first had, put C_T/σ 0.73% and β0 1% high at −6° on 8 elements).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -63,13 +61,13 @@ constexpr double kTolPitch = 1.0e-7;  // rad, pitch harmonics (the link kinemati
 // Trim tolerances asked of rotorsim (trim.tol), tight enough not to dominate the comparison.
 constexpr double kTrimTolCT = 1.0e-6, kTrimTolBetaDeg = 1.0e-4;
 
-rf::Rotor referenceRotor() {
+rf::Rotor referenceRotor(double theta_tw = 0.0) {
   const double inertia = kMass * std::pow(kR, 3) * (1.0 / 3.0 - 1.0 / (12.0 * kElements * kElements));  // I_h
   rf::Rotor p;
   p.gamma = kRho * kA * kChord * std::pow(kR, 4) / inertia;
   p.mu = kMu;
   p.lambda = kLambda;
-  p.theta_tw = 0.0;
+  p.theta_tw = theta_tw;
   p.a = kA;
   p.root_cutout = kCutout / kR;
   return p;
@@ -96,7 +94,7 @@ std::string num(double v) {
 
 /// The rig as a case file; `analysis_type` periodic or trim, `trim` the trim block (or empty).
 std::string rigCase(const std::string& name, const std::string& analysis_type, const rf::Controls& c,
-                    const std::string& trim = "") {
+                    const std::string& trim = "", double theta_tw = 0.0) {
   std::ostringstream y;
   y << "schema_version: 1\n"
     << "name: " << name << "\n"
@@ -133,6 +131,8 @@ std::string rigCase(const std::string& name, const std::string& analysis_type, c
     << "  blade:\n"
     << "    root_radius_m: 0.0\n"
     << "    elements: " << kElements << "\n"
+    << "    twist: [{r_m: 0.0, twist_deg: 0.0}, {r_m: " << num(kR) << ", twist_deg: " << num(theta_tw / kDeg)
+    << "}]\n"
     << "    sections:\n"
     << "      - r_m: 0.0\n"
     << "        stiffness_diag: [1.0e9, 1.0e20, 1.0e20, 1.0e7, 1.0e7, 1.0e8]\n"
@@ -354,4 +354,33 @@ TEST_CASE("Rigid blade: wind-tunnel trim to C_T/sigma and zero tip-path tilt lan
   }
   // not vacuous: the trim moved the controls by ≫ the tolerances (θ0 by −1°, θ1c by −1.3°, θ1s by −0.14°)
   CHECK((vec(rs) - vec(start)).cwiseAbs().minCoeff() > 20 * tol_closed.maxCoeff());
+}
+
+TEST_CASE("Rigid blade, linear twist: periodic flapping vs the reference models", "[verification]") {
+  // θ_tw = −8° (θ(r) = θ_bearing + θ_tw r/R), collective 8°, cyclic θ1c = 1°, θ1s = −1.5°.
+  const double tw = -8.0 * kDeg;
+  const rf::Controls controls{8.0 * kDeg, 1.0 * kDeg, -1.5 * kDeg};
+  const std::string dir = std::string(ROTORSIM_TEST_OUTPUT_DIR) + "/rigid_blade_twisted";
+  std::filesystem::remove_all(dir);
+  const RunSummary run = runCase(
+      readCaseText(rigCase("rigid_blade_twisted", "periodic", controls, "", tw), "rigid.yaml"), dir, false);
+  requireComplete(run, dir);
+  const rf::FlapResponse rs = rotorsimResponse(readHarmonics(dir + "/harmonics.csv"));
+  const rf::Rotor p = referenceRotor(tw);
+  const rf::MarchResult limit_run = rf::marchToPeriodic(p, controls, rotorsimLimit());
+  REQUIRE(limit_run.converged);
+  const rf::FlapResponse limit = limit_run.firstHarmonics();
+  const rf::FlapResponse exact = rf::periodicSolution(p, controls).firstHarmonics();
+  INFO(describe("rotorsim", rs));
+  INFO(describe("rotorsim-limit reference", limit));
+  INFO(describe("exact (linear)", exact));
+  // the same tolerances as the untwisted periodic case: twist enters only through the section pitch, which
+  // the 3-point Gauss rule per element integrates exactly for the linear-lift polynomial terms
+  const rf::FlapResponse tol{kTolBeta, kTolBeta, kTolBeta, kTolCT};
+  checkWithin(rs, limit, tol);
+  checkWithin(rs, exact, plus(absDiff(limit, exact), tol));
+  // not vacuous: the twist changes C_T/σ and β0 by far more than the tolerance
+  const rf::FlapResponse untwisted = rf::periodicSolution(referenceRotor(), controls).firstHarmonics();
+  CHECK(std::abs(untwisted.ct_over_sigma - exact.ct_over_sigma) > 100 * kTolCT);
+  CHECK(std::abs(untwisted.beta0 - exact.beta0) > 100 * kTolBeta);
 }
