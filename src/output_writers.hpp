@@ -14,6 +14,7 @@
 #include "rotorsim/io/csv_writer.hpp"
 #include "rotorsim/math/rodrigues.hpp"
 #include "rotorsim/solve/sparse_linear_solver.hpp"
+#include "rotorsim/solve/steady_solver.hpp"
 
 namespace rotorsim::detail {
 
@@ -258,6 +259,41 @@ inline std::string yamlString(const std::string& s) {
     o += ch;
   }
   return o + "\"";
+}
+
+/// The steady start of a run: frame a at t = 0 from the undeformed state with its centrifugal tension,
+/// coupled with the airloads (and a consistent inflow) when there are any. `reason` keeps the text that the
+/// result's reason points into.
+inline SteadyResult steadyStart(const AnalysisSpec& an, MultiBladeSystem& sys, RotorAerodynamics* aero,
+                                NewtonSolver& newton, Eigen::VectorXd& x, std::string& reason) {
+  x = sys.undeformedState(0.0, true);
+  SteadyOptions so;
+  so.min_fraction = an.continuation_min_fraction;
+  so.max_steps = an.continuation_max_steps;
+  if (!aero) return solveSteady(sys, newton, 0.0, x, so);
+  const CoupledSteadyResult cs = solveCoupledSteady(sys, *aero, newton, x, so);
+  SteadyResult st;
+  st.converged = cs.converged;
+  st.newton_iterations = cs.newton_iterations;
+  st.load_steps = cs.coupling_iterations;
+  st.residual = cs.thrust_change;
+  reason = cs.reason;
+  st.reason = reason.c_str();
+  return st;
+}
+
+/// The lines of run.yaml common to every run after status and failure: code version, case file, wall time
+/// and the start of `statistics:` (size of the system, linear solver, Jacobian update).
+inline void writeRunHeader(std::ostream& y, const CaseSpec& spec, double wall_time_s, MultiBladeSystem& sys,
+                           const SparseLinearSolver& lin, bool modified, const char* update_note) {
+  y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
+  y << "case_file: " << yamlString(spec.file) << "\n";
+  y << "wall_time_s: " << wall_time_s << "\n";
+  y << "statistics:\n";
+  y << "  unknowns: " << sys.size() << "\n";
+  y << "  jacobian_nonzeros: " << sys.jacobian().nonZeros() << "\n";
+  y << "  linear_solver: " << lin.name() << "\n";
+  y << "  jacobian_update: " << (modified ? "modified" : "full") << "  # " << update_note << "\n";
 }
 
 /// The conventions block of run.yaml.

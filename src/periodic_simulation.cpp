@@ -222,23 +222,10 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
   std::string coupled_reason;
   Eigen::VectorXd x = sys.undeformedState(0.0, false);
   if (an.initial_state == AnalysisSpec::InitialState::Steady) {
-    x = sys.undeformedState(0.0, true);
-    SteadyOptions so;
-    so.min_fraction = an.continuation_min_fraction;
-    so.max_steps = an.continuation_max_steps;
-    if (aero) {
-      const CoupledSteadyResult cs = solveCoupledSteady(sys, *aero, newton, x, so);
-      steady.converged = cs.converged;
-      steady.newton_iterations = cs.newton_iterations;
-      steady.load_steps = cs.coupling_iterations;
-      coupled_reason = cs.reason;
-    } else {
-      steady = solveSteady(sys, newton, 0.0, x, so);
-      coupled_reason = steady.reason ? steady.reason : "";
-    }
+    steady = steadyStart(an, sys, aero.get(), newton, x, coupled_reason);
     if (!steady.converged) {
       failed = true;
-      reason = "steady start failed: " + coupled_reason;
+      reason = std::string("steady start failed: ") + steady.reason;
     }
   }
   sum.newton_iterations += steady.newton_iterations;
@@ -429,15 +416,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
                           : "no revolution completed")
       << "\"\n";
   }
-  y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
-  y << "case_file: " << yamlString(spec.file) << "\n";
-  y << "wall_time_s: " << sum.wall_time_s << "\n";
-  y << "statistics:\n";
-  y << "  unknowns: " << sys.size() << "\n";
-  y << "  jacobian_nonzeros: " << sys.jacobian().nonZeros() << "\n";
-  y << "  linear_solver: " << lin->name() << "\n";
-  y << "  jacobian_update: " << (modified ? "modified" : "full")
-    << "  # march; the steady start uses full Newton\n";
+  writeRunHeader(y, spec, sum.wall_time_s, sys, *lin, modified, "march; the steady start uses full Newton");
   y << "  steady:\n    load_steps: " << steady.load_steps
     << "\n    newton_iterations: " << steady.newton_iterations << "\n";
   y << "  march:\n    revolutions: " << st.revolutions << "\n    steps: " << st.steps

@@ -217,21 +217,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
     const bool need_steady =
         an.type == AnalysisSpec::Type::Static || an.initial_state == AnalysisSpec::InitialState::Steady;
     if (need_steady) {
-      x = sys.undeformedState(0.0, true);
-      SteadyOptions so;
-      so.min_fraction = an.continuation_min_fraction;
-      so.max_steps = an.continuation_max_steps;
-      if (aero) {
-        const CoupledSteadyResult cs = solveCoupledSteady(sys, *aero, newton, x, so);
-        steady.converged = cs.converged;
-        steady.newton_iterations = cs.newton_iterations;
-        steady.load_steps = cs.coupling_iterations;
-        steady.residual = cs.thrust_change;
-        coupled_reason = cs.reason;  // outlives `cs`: steady.reason points into it
-        steady.reason = coupled_reason.c_str();
-      } else {
-        steady = solveSteady(sys, newton, 0.0, x, so);
-      }
+      steady = steadyStart(an, sys, aero.get(), newton, x, coupled_reason);
       sum.newton_iterations += steady.newton_iterations;
       if (!steady.converged) {
         failed = true;
@@ -348,15 +334,8 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
       << "\n  residual_norm_definition: \"max |F_i| / scale_i (scaled inf-norm)\"\n"
       << "  results: \"rows written before the failure are complete and valid\"\n";
   }
-  y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
-  y << "case_file: " << yamlString(spec.file) << "\n";
-  y << "wall_time_s: " << sum.wall_time_s << "\n";
-  y << "statistics:\n";
-  y << "  unknowns: " << sys.size() << "\n";
-  y << "  jacobian_nonzeros: " << sys.jacobian().nonZeros() << "\n";
-  y << "  linear_solver: " << lin->name() << "\n";
-  y << "  jacobian_update: " << (modified ? "modified" : "full")
-    << "  # transient; the steady solve uses full Newton\n";
+  writeRunHeader(y, spec, sum.wall_time_s, sys, *lin, modified,
+                 "transient; the steady solve uses full Newton");
   y << "  steady:\n    load_steps: " << steady.load_steps << "\n    rejected_steps: " << steady.rejected_steps
     << "\n    newton_iterations: " << steady.newton_iterations << "\n";
   y << "  transient:\n    steps: " << tr.steps << "\n    newton_iterations: " << tr.newton_iterations
