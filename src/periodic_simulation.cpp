@@ -498,7 +498,8 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
   y << "  harmonics: \"x = x0 + sum(xnc cos n psi + xns sin n psi); blade quantities on the blade's own "
        "azimuth "
        "psi_m, rotor and hub quantities on the rotor azimuth; phase_deg = atan2(sin, cos)\"\n";
-  y << "  flapping: \"beta from the flap hinge angle (tip-equivalent atan2(u3, x) without a flap hinge), "
+  y << "  flapping: \"beta from the flap hinge angle (tip-equivalent atan2(z_tip, r_tip) without a flap "
+       "hinge), "
        "averaged over the blades; beta1c > 0 tip-path plane tilted forward, beta1s > 0 toward psi = 270 "
        "deg\"\n";
   y << "input:\n";

@@ -168,3 +168,73 @@ TEST_CASE("trim run: failures exit 3 with the reason and the best revolution wri
     CHECK(fs::exists(d / "harmonics.csv"));
   }
 }
+
+TEST_CASE("trim run: the swashplate form trims its height and tilts", "[verification]") {
+  std::string yaml = smallRotor("trim", "",
+                                "  targets: {CT_over_sigma: 0.06, beta_1c_deg: 0.0}\n"
+                                "  controls: [height, tilt_sin]\n");
+  const std::string from = "    controls: {collective_deg: 6.0}\n";
+  const auto p = yaml.find(from);
+  REQUIRE(p != std::string::npos);
+  yaml.replace(p, from.size(), "    swashplate: {height_m: 0.003}\n");
+  const fs::path d = outDir("swashplate");
+  const RunSummary r = runCase(readCaseText(yaml, "sw.yaml"), d.string());
+  INFO(r.reason);
+  REQUIRE(r.exit_code == 0);
+  const CsvTable t = readCsvTable((d / "trim.csv").string());
+  REQUIRE(t.column("height_m") >= 0);
+  const auto& last = t.rows.back();
+  CHECK(std::abs(last[static_cast<std::size_t>(t.column("CT_over_sigma"))] - 0.06) <= 1e-5);
+  CHECK(std::abs(last[static_cast<std::size_t>(t.column("beta_1c_deg"))]) <= 0.005);
+  CHECK(last[static_cast<std::size_t>(t.column("height_m"))] != 0.003);  // the height moved
+  CHECK(last[static_cast<std::size_t>(t.column("tilt_sin_deg"))] != 0.0);
+}
+
+TEST_CASE("periodic run: a blade without a flap hinge flaps by its tip-equivalent angle", "[verification]") {
+  // Hingeless: only a pitch bearing at the root. β = atan2(u3_tip, r_tip) (r_tip the tip's distance from the
+  // shaft axis in the rotor plane) is recomputed here from tip.csv
+  // (written every step) and analysed independently: it must equal harmonics.csv's beta_deg to round-off.
+  std::string yaml = smallRotor("periodic");
+  const std::string from =
+      "    hinges: [{type: flap, radius_m: 0.05}, {type: lag, radius_m: 0.05, damper_Nms_per_rad: 5.0}, "
+      "{type: "
+      "pitch, radius_m: 0.06}]\n";
+  const auto p = yaml.find(from);
+  REQUIRE(p != std::string::npos);
+  yaml.replace(p, from.size(), "    hinges: [{type: pitch, radius_m: 0.06}]\n");
+  const fs::path d = outDir("hingeless");
+  const RunSummary r = runCase(readCaseText(yaml, "h.yaml"), d.string());
+  INFO(r.reason);
+  REQUIRE(r.exit_code == 0);
+  const CsvTable tip = readCsvTable((d / "tip.csv").string());
+  const auto col = [&](const char* c) { return static_cast<std::size_t>(tip.column(c)); };
+  double b0 = 0, b1c = 0, b1s = 0;
+  int n = 0;
+  for (const auto& row : tip.rows) {
+    if (row[col("blade")] != 1.0) continue;
+    const double psi = row[col("psi_deg")] * M_PI / 180.0;
+    const double beta =
+        std::atan2(row[col("u3_m")], std::hypot(1.06 + row[col("u1_m")], row[col("u2_m")])) * 180.0 / M_PI;
+    b0 += beta;
+    b1c += beta * std::cos(psi);
+    b1s += beta * std::sin(psi);
+    ++n;
+  }
+  REQUIRE(n == 72);
+  std::ifstream h(d / "harmonics.csv");
+  std::string line;
+  double hb[3] = {0, 0, 0};
+  while (std::getline(h, line)) {
+    if (line.rfind("beta_deg,1,0,", 0) == 0) hb[0] = std::stod(line.substr(13));
+    if (line.rfind("beta_deg,1,1,", 0) == 0) {
+      const std::string rest = line.substr(13);
+      hb[1] = std::stod(rest);
+      hb[2] = std::stod(rest.substr(rest.find(',') + 1));
+    }
+  }
+  CHECK(std::abs(b0 / n) > 0.1);  // the blade cones: the comparison is not vacuous
+  // tip.csv carries 12 significant digits: agreement to 1e-9 deg
+  CHECK(hb[0] == Approx(b0 / n).margin(1e-9));
+  CHECK(hb[1] == Approx(2 * b1c / n).margin(1e-9));
+  CHECK(hb[2] == Approx(2 * b1s / n).margin(1e-9));
+}

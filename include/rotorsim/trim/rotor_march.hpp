@@ -11,7 +11,8 @@
 // Trim outputs of a revolution (S steps, samples at the end of each step):
 //   C_T/σ = (1/S) Σ C_T/σ(t_k);  β0, β1c, β1s = harmonics of each blade's flapping on its own azimuth ψ_m,
 //   averaged over the blades. Flapping is the flap hinge angle; without a flap hinge the tip-equivalent
-//   angle β = atan2(u3_tip, x_tip) (x_tip the tip's radial position, frame a).
+//   angle β = atan2(z_tip, r_tip) (tip position in frame a: height over the rotor plane, distance from the
+//   axis).
 #pragma once
 #include <functional>
 #include <string>
