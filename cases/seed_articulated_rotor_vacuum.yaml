@@ -13,10 +13,11 @@
 #   - lag damper 5.0 N m s/rad (about 27% critical on the 0.29/rev lag mode, typical of articulated rotors,
 #     which need lag damping against ground resonance), no hinge springs;
 #   - pitch horn 0.03 m toward the leading edge; link lower end 0.10 m below the horn point at zero controls;
-#     link stiffness 2e5 N/m (rigid-blade feathering frequency about 8.6/rev), link damping 40 N s/m: about
-#     5% critical on the coupled torsion-feathering mode (about 6/rev in hover), standing in for the
-#     structural damping the beam model does not have (with none that mode decays by only 3% per revolution
-#     and rings for hundreds of revolutions after any change of the controls);
+#     link stiffness 2e5 N/m (rigid-blade feathering frequency about 8.6/rev), link damping 0. The beam model
+#     has no structural damping, so in vacuum the coupled torsion-feathering mode (about 6/rev) is undamped;
+#     the aerodynamic cases turn on the quasi-steady pitch-rate airloads (rotor.aero.pitch_rate_terms), which
+#     damp it by about 8% critical in hover (without them it decays by 3% per revolution and rings for
+#     hundreds of revolutions after any change of the controls);
 #   - 10 elements (as the seed), 360 steps per revolution, 2 revolutions from the steady state.
 schema_version: 1
 name: seed_articulated_rotor_vacuum
@@ -38,7 +39,7 @@ rotor:
       - {type: pitch, radius_m: 0.07}
   control:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
-    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
     controls: {collective_deg: 1.30, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   blade:

@@ -23,7 +23,7 @@ rotor:
       - {type: pitch, radius_m: 0.07}
   control:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
-    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
     controls: {collective_deg: 6.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   aero:
@@ -32,6 +32,7 @@ rotor:
     aero_centre_offset_m: 0.0
     root_cutout_m: 0.2
     tip_loss: prandtl
+    pitch_rate_terms: true
   inflow: {model: uniform}
   blade:
     root_radius_m: 0.08

@@ -2,7 +2,8 @@
 # inflow, collective 1.30 deg. Structure and control system as cases/seed_articulated_rotor_vacuum.yaml
 # (properties ASSUMED there, see that file). ASSUMED aerodynamics (the paper gives none): chord 0.06 m
 # (solidity 0.068), linear airfoil a = 5.73 /rad, cd0 = 0.01, cm0 = 0, aerodynamic centre on the reference line,
-# root cutout 0.2 m, Prandtl tip loss; sea-level air. Steady state (frozen azimuth) then 2 revolutions.
+# root cutout 0.2 m, Prandtl tip loss, quasi-steady pitch-rate lift and moment (the torsion's aerodynamic
+# damping); sea-level air. Steady state (frozen azimuth) then 2 revolutions.
 schema_version: 1
 name: seed_rotor_hover_uniform_1p3deg
 analysis:
@@ -23,7 +24,7 @@ rotor:
       - {type: pitch, radius_m: 0.07}
   control:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
-    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 40.0, lower_end_m: [0.07, 0.03, -0.10]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
     controls: {collective_deg: 1.30, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   aero:
@@ -32,6 +33,7 @@ rotor:
     aero_centre_offset_m: 0.0
     root_cutout_m: 0.2
     tip_loss: prandtl
+    pitch_rate_terms: true
   inflow: {model: uniform}
   blade:
     root_radius_m: 0.08

@@ -930,7 +930,7 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
     const std::string ap = m.at("aero");
     const MapView am = map(*n, ap,
                            {"chord_m", "airfoil", "airfoils", "aero_centre_offset_m", "root_cutout_m",
-                            "tip_loss", "gauss_points"});
+                            "tip_loss", "gauss_points", "pitch_rate_terms"});
     AeroSpec& a = r.aero;
     a.enabled = true;
     const Tree& ch = am.need("chord_m", "chord_m: a number > 0, or a list [{r_m, chord_m}, ...]");
@@ -1002,6 +1002,8 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
     a.ac_offset_m = numberOr(am, "aero_centre_offset_m", 0.0);
     a.root_cutout_m = numberOr(am, "root_cutout_m", beam_root, kNonNegative);
     a.tip_loss = choiceOr(am, "tip_loss", {"prandtl", "none"}, "none") == "prandtl";
+    if (const Tree* pr = am.get("pitch_rate_terms"))
+      a.pitch_rate_terms = boolean(*pr, am.at("pitch_rate_terms"));
     if (auto g = optInteger(am, "gauss_points", kAtLeast1)) {
       if (*g > 5) fail(*am.get("gauss_points"), am.at("gauss_points"), "out of range", "1 to 5");
       a.gauss_points = static_cast<int>(*g);

@@ -177,6 +177,8 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
       const Eigen::Matrix<double, 6, 1> gk = el.S * fm, vw = el.Minv * ph;
       const Eigen::Vector3d axis = Eigen::Vector3d::UnitX() + gk.head<3>();
       const Eigen::Vector3d u = x.segment<3>(BeamSystem::elementState(i, 0));
+      // pitch rate of the section relative to the rotating frame a (about B1): Ω_B1 − (C^T ω a3)_1
+      const double pitch_rate = a.pitch_rate_terms ? vw(3) - C(2, 0) * omega : 0.0;
       for (int g = 0; g < ng; ++g) {
         const double xi = gx[ng - 1][g];
         const double xg = model.node_x[i] + xi * el.h, rg = model.root_radius + xg;
@@ -196,10 +198,12 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
         // the section at the Gauss point carries its own pretwist: frame g = B rotated about B1 by
         // Δβ = twist(r_g) − twist(r_centre) (the element's frame B has the centre's twist)
         const Eigen::Matrix3d& Tg = gauss_twist_[static_cast<std::size_t>(i * ng + g)];
-        const auto sl = sectionAirloads(Tg.transpose() * w, rho, sound, chordAt(rg), a.ac_offset_m, F,
-                                        [this, rg](double al, double ma, double& cl, double& cd, double& cm) {
-                                          coefficients(rg, al, ma, cl, cd, cm);
-                                        });
+        const auto sl = sectionAirloads(
+            Tg.transpose() * w, rho, sound, chordAt(rg), a.ac_offset_m, F,
+            [this, rg](double al, double ma, double& cl, double& cd, double& cm) {
+              coefficients(rg, al, ma, cl, cd, cm);
+            },
+            pitch_rate);
         const Eigen::Vector3d fB = Tg * sl.force_B, mB = Tg * sl.moment_B;
         const Eigen::Vector3d fa = C * fB, ma = C * mB;
         const double wgt = gw[ng - 1][g] * el.h;

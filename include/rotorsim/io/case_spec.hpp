@@ -170,10 +170,11 @@ struct AeroSpec {
     std::string file;
   };
   std::vector<Station> stations;
-  double ac_offset_m = 0.0;    // chordwise, positive toward the leading edge
-  double root_cutout_m = 0.0;  // radial station where the lifting surface starts
-  bool tip_loss = false;       // Prandtl
-  int gauss_points = 2;        // per element
+  double ac_offset_m = 0.0;       // chordwise, positive toward the leading edge
+  double root_cutout_m = 0.0;     // radial station where the lifting surface starts
+  bool tip_loss = false;          // Prandtl
+  int gauss_points = 2;           // per element
+  bool pitch_rate_terms = false;  // quasi-steady pitch-rate lift and moment (aero/lifting_line_section.hpp)
 };
 
 /// rotor.inflow
