@@ -19,7 +19,8 @@
 
 using namespace rotorsim;
 
-TEST_CASE("section airloads: pitch-rate lift and moment follow quasi-steady thin-airfoil theory", "[verification]") {
+TEST_CASE("section airloads: pitch-rate lift and moment follow quasi-steady thin-airfoil theory",
+          "[verification]") {
   // Linear airfoil a = 2π, no drag; U = 100 m/s at α = 4°, c = 0.2 m, y_ac = 0.01 m, q = 3 rad/s (qc/U =
   // 6e-3).
   const double a = 2 * M_PI, rho = 1.2, c = 0.2, yac = 0.01, U = 100.0, al = 4.0 * M_PI / 180, q = 3.0;
