@@ -20,16 +20,26 @@ using namespace rotorsim;
 int main() {
   const std::string dir = ROTORSIM_SOURCE_DIR;
   const auto now = [] { return std::chrono::steady_clock::now(); };
-  // baseline: 4 revolutions of the untrimmed forward-flight case (same rotor, inflow, steps per revolution)
-  const CaseSpec base = readCase(dir + "/cases/seed_rotor_forward_flight_peters_he.yaml");
-  auto t0 = now();
-  const RunSummary rb = runCase(base, "bench_out/trim_baseline");
-  const double per_rev = std::chrono::duration<double>(now() - t0).count() / 4.0;
+  // baseline: the marginal cost of a revolution of the untrimmed forward-flight case (same rotor, inflow and
+  // steps per revolution): (wall at 6 revolutions − wall at 2) / 4, so the steady start cancels
+  CaseSpec base = readCase(dir + "/cases/seed_rotor_forward_flight_peters_he.yaml");
+  const double T = 2.0 * 3.14159265358979323846 / base.rotor.omega_rad_s;
+  const auto run_for = [&](double revs) {
+    base.analysis.t_end_s = revs * T;
+    const auto s = now();
+    const RunSummary r = runCase(base, "bench_out/trim_baseline");
+    if (r.exit_code != 0) std::printf("baseline failed: %s\n", r.reason.c_str());
+    return std::chrono::duration<double>(now() - s).count();
+  };
+  const double w2 = run_for(2.0), w6 = run_for(6.0);
+  const double per_rev = (w6 - w2) / 4.0;
+
   const CaseSpec trim = readCase(dir + "/cases/seed_rotor_forward_flight_trim.yaml");
-  t0 = now();
+  const auto t0 = now();
   const RunSummary rt = runCase(trim, "bench_out/trim");
   const double wall = std::chrono::duration<double>(now() - t0).count();
-  std::printf("baseline (fixed controls): %.1f ms per revolution (exit %d)\n", 1e3 * per_rev, rb.exit_code);
+  std::printf("baseline (fixed controls): %.1f ms per revolution (marginal; steady start %.2f s)\n",
+              1e3 * per_rev, w2 - 2 * per_rev);
   std::printf(
       "trimmed forward flight from cold start: exit %d, %.2f s wall, %ld revolutions, %d trim iterations, "
       "%ld Newton iterations (%.2f per step)\n",
