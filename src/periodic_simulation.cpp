@@ -71,6 +71,68 @@ int controlSlot(TrimSpec::Control c) {
   }
 }
 
+/// The periodic tolerances of the case (under trim: a tenth of the trim tolerances unless given).
+PeriodicOptions periodicOptions(const CaseSpec& spec) {
+  const PeriodicSpec& p = spec.analysis.periodic;
+  const bool trimming = spec.analysis.type == AnalysisSpec::Type::Trim;
+  PeriodicOptions o;
+  o.tol_state = p.tol_state;
+  o.tol_CT_over_sigma =
+      trimming && !p.tol_CT_over_sigma_given ? 0.1 * spec.trim.tol_CT_over_sigma : p.tol_CT_over_sigma;
+  o.tol_beta_rad = trimming && !p.tol_beta_given ? 0.1 * spec.trim.tol_beta_rad : p.tol_beta_rad;
+  o.min_revolutions = p.min_revolutions;
+  o.max_revolutions = p.max_revolutions;
+  return o;
+}
+
+/// The trim iteration's settings from the case; c0 = the drive's current values of the trimmed controls.
+/// The swashplate form moves the link's lower end: Δz ≈ h·Δθ (height, h the horn arm), r_C·Δα (tilts), so
+/// its steps are the pitch steps converted through the horn arm.
+TrimOptions trimOptions(const TrimSpec& ts, const PitchLinkDrive& d0, Eigen::VectorXd& c0) {
+  const auto nt = static_cast<Eigen::Index>(ts.targets.size());
+  const double arm = (d0.horn_arm - d0.horn_arm.dot(d0.pitch_axis) * d0.pitch_axis).norm();
+  const double rc = std::hypot(d0.C0(0), d0.C0(1));
+  TrimOptions o;
+  o.targets.resize(nt);
+  o.tol.resize(nt);
+  o.target_display_scale.resize(nt);
+  o.perturbation.resize(nt);
+  o.max_step.resize(nt);
+  c0.resize(nt);
+  const Eigen::Vector3d cur = driveControls(d0);
+  for (Eigen::Index e = 0; e < nt; ++e) {
+    const auto i = static_cast<std::size_t>(e);
+    o.targets(e) = ts.target_values[i];
+    o.tol(e) = ts.targets[i] == TrimSpec::Target::CT_over_sigma ? ts.tol_CT_over_sigma : ts.tol_beta_rad;
+    o.target_display_scale(e) = targetDisplay(ts.targets[i]);
+    o.target_names.emplace_back(targetName(ts.targets[i]));
+    const TrimSpec::Control c = ts.controls[i];
+    o.control_names.emplace_back(controlName(c));
+    const double per_rad = c == TrimSpec::Control::Height                                       ? arm
+                           : c == TrimSpec::Control::TiltCos || c == TrimSpec::Control::TiltSin ? arm / rc
+                                                                                                : 1.0;
+    o.perturbation(e) = ts.perturbation_rad * per_rad;
+    o.max_step(e) = ts.max_step_rad * per_rad;
+    c0(e) = cur(controlSlot(c));
+  }
+  o.max_iter = ts.max_iter;
+  return o;
+}
+
+/// trim.csv's columns (CASE_FORMAT.md): the three controls of the drive's form, the achieved outputs, one
+/// target column per target, the residual and whether the Jacobian was rebuilt.
+std::vector<std::string> trimColumns(const TrimSpec& ts, bool swash) {
+  std::vector<std::string> cols{"iteration", "revolutions"};
+  const char* plain[3] = {"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg"};
+  const char* sw[3] = {"height_m", "tilt_cos_deg", "tilt_sin_deg"};
+  for (int k = 0; k < 3; ++k) cols.emplace_back(swash ? sw[k] : plain[k]);
+  for (const char* q : {"CT_over_sigma", "beta_0_deg", "beta_1c_deg", "beta_1s_deg"}) cols.emplace_back(q);
+  for (TrimSpec::Target t : ts.targets) cols.push_back(std::string("target_") + targetName(t));
+  cols.emplace_back("residual_norm");
+  cols.emplace_back("jacobian_rebuilt");
+  return cols;
+}
+
 /// The rotor as a trim plant: controls → periodic solution, warm-started from the current march state.
 class RotorTrimPlant final : public TrimPlant {
 public:
@@ -205,16 +267,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
   const int nb = sys.blades();
   const int S = an.steps_per_rev;
 
-  // periodic tolerances (under trim: a tenth of the trim tolerances unless given)
-  PeriodicOptions popt;
-  popt.tol_state = an.periodic.tol_state;
-  popt.tol_CT_over_sigma = an.periodic.tol_CT_over_sigma;
-  popt.tol_beta_rad = an.periodic.tol_beta_rad;
-  if (trimming && !an.periodic.tol_CT_over_sigma_given)
-    popt.tol_CT_over_sigma = 0.1 * spec.trim.tol_CT_over_sigma;
-  if (trimming && !an.periodic.tol_beta_given) popt.tol_beta_rad = 0.1 * spec.trim.tol_beta_rad;
-  popt.min_revolutions = an.periodic.min_revolutions;
-  popt.max_revolutions = an.periodic.max_revolutions;
+  const PeriodicOptions popt = periodicOptions(spec);
 
   std::string reason;
   bool failed = false;
@@ -270,45 +323,10 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
     } else if (!failed) {
       const TrimSpec& ts = spec.trim;
       const PitchLinkDrive& d0 = *sys.blade(0).pitchDrive();
-      const double arm = (d0.horn_arm - d0.horn_arm.dot(d0.pitch_axis) * d0.pitch_axis).norm();
-      const double rc = std::hypot(d0.C0(0), d0.C0(1));
-      topt.targets.resize(static_cast<Eigen::Index>(nt));
-      topt.tol.resize(static_cast<Eigen::Index>(nt));
-      topt.target_display_scale.resize(static_cast<Eigen::Index>(nt));
-      topt.perturbation.resize(static_cast<Eigen::Index>(nt));
-      topt.max_step.resize(static_cast<Eigen::Index>(nt));
-      Eigen::VectorXd c0(static_cast<Eigen::Index>(nt));
-      const Eigen::Vector3d cur = driveControls(d0);
-      for (std::size_t i = 0; i < nt; ++i) {
-        const auto e = static_cast<Eigen::Index>(i);
-        topt.targets(e) = ts.target_values[i];
-        topt.tol(e) =
-            ts.targets[i] == TrimSpec::Target::CT_over_sigma ? ts.tol_CT_over_sigma : ts.tol_beta_rad;
-        topt.target_display_scale(e) = targetDisplay(ts.targets[i]);
-        topt.target_names.emplace_back(targetName(ts.targets[i]));
-        const TrimSpec::Control c = ts.controls[i];
-        topt.control_names.emplace_back(controlName(c));
-        // the swashplate form moves the link's lower end: Δz ≈ arm·Δθ (height), r_C·Δα (tilts)
-        const double per_rad = c == TrimSpec::Control::Height ? arm
-                               : (c == TrimSpec::Control::TiltCos || c == TrimSpec::Control::TiltSin)
-                                   ? arm / rc
-                                   : 1.0;
-        topt.perturbation(e) = ts.perturbation_rad * per_rad;
-        topt.max_step(e) = ts.max_step_rad * per_rad;
-        c0(e) = cur(controlSlot(c));
-      }
-      topt.max_iter = ts.max_iter;
-      std::vector<std::string> cols{"iteration", "revolutions"};
-      const char* all_controls_plain[3] = {"collective_deg", "cyclic_cos_deg", "cyclic_sin_deg"};
-      const char* all_controls_swash[3] = {"height_m", "tilt_cos_deg", "tilt_sin_deg"};
+      Eigen::VectorXd c0;
+      topt = trimOptions(ts, d0, c0);
       const bool swash = d0.mode == PitchLinkDrive::Mode::Swashplate;
-      for (int k = 0; k < 3; ++k) cols.emplace_back(swash ? all_controls_swash[k] : all_controls_plain[k]);
-      for (const char* q : {"CT_over_sigma", "beta_0_deg", "beta_1c_deg", "beta_1s_deg"})
-        cols.emplace_back(q);
-      for (std::size_t i = 0; i < nt; ++i) cols.push_back(std::string("target_") + targetName(ts.targets[i]));
-      cols.emplace_back("residual_norm");
-      cols.emplace_back("jacobian_rebuilt");
-      trim_csv = std::make_unique<CsvWriter>(outdir + "/trim.csv", cols);
+      trim_csv = std::make_unique<CsvWriter>(outdir + "/trim.csv", trimColumns(ts, swash));
       plant = std::make_unique<RotorTrimPlant>(march, popt, ts, on_rev);
       trim_result = solveTrim(*plant, c0, topt, [&](const TrimIteration& it) {
         const PeriodicResult& p = plant->last();
