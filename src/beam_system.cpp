@@ -158,8 +158,14 @@ void BeamSystem::buildScales() {
   const int n = model_.n;
   const double L = model_.length;
   const double mu = std::max(model_.max_mass_per_length, 1e-12);
-  double f_ref = std::max(model_.max_bending_stiffness / (L * L), mu * omega0_ * omega0_ * L * L);
+  // Force scale of the residual rows and of F: the load level (centrifugal, applied point and distributed
+  // loads); the bending stiffness over L² (the force that bends the beam by a radian) only when there is no
+  // load, since for a very stiff blade it would put real loads below Newton's tolerance.
+  double f_ref = mu * omega0_ * omega0_ * L * L;
   for (const auto& pl : point_loads_) f_ref = std::max({f_ref, pl.force_N.norm(), pl.moment_Nm.norm() / L});
+  for (const auto& d : dist_loads_)
+    for (const auto& v : d.values) f_ref = std::max({f_ref, v.head<3>().norm() * L, v.tail<3>().norm()});
+  if (!(f_ref > 0.0)) f_ref = model_.max_bending_stiffness / (L * L);
   f_ref = std::max(f_ref, 1e-9);
   const double v_ref = std::max(std::abs(omega0_) * L, std::sqrt(f_ref / mu));
   double i_max = 1e-12;

@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 
 #include "support/test_blades.hpp"
 
@@ -161,10 +162,12 @@ TEST_CASE("Newton converges quadratically on a large-deflection case", "[verific
   const NewtonResult r = newton.solve(0.0, x, 0.0, Eigen::VectorXd::Zero(sys.size()));
   const auto& h = newton.history();
   REQUIRE(r.converged);
-  INFO("residual history size " << h.size());
+  std::ostringstream hist;
+  for (double v : h) hist << v << " ";
+  INFO("residual history: " << hist.str());
   int quadratic_steps = 0;
   for (std::size_t k = 0; k + 1 < h.size(); ++k) {
-    if (h[k] < 1e-2 && h[k + 1] > 1e-15) {
+    if (h[k] < 5e-2 && h[k + 1] > 1e-15) {  // terminal phase: from 5% of the initial residual
       CHECK(h[k + 1] <= 10.0 * h[k] * h[k]);
       ++quadratic_steps;
     }
@@ -181,4 +184,21 @@ TEST_CASE("UMFPACK and KLU give the same static solution", "[verification]") {
   REQUIRE(sa.result.converged);
   REQUIRE(sb.result.converged);
   CHECK((sa.x.segment<3>(a.tipDisplacement()) - sb.x.segment<3>(b.tipDisplacement())).norm() < 1e-10);
+}
+
+TEST_CASE("A very stiff blade still carries a small load exactly (residual scale from the loads)",
+          "[verification]") {
+  // EI = 1e12 N m², tip force 0.01 N: the root shear and moment must be the load's, F3 = P, M2 = −PL. A force
+  // scale from the stiffness (EI/L² = 1e12 N) would put this load at 1e-14 of the scale, below Newton's
+  // tolerance, and Newton would stop at the undeformed state.
+  const double P = 0.01, EI = 1e12, L = 1.0;
+  BeamSystem sys(
+      buildBeamModel(uniformBlade(
+          L, 10, diagonalSection(0, diag6(1e15, kRigid, kRigid, EI, EI, EI), 1.0, Eigen::Vector3d(1, 1, 1)))),
+      0.0, TimeFunction{}, {tipLoad({0, 0, P}, {0, 0, 0})}, {});
+  const StaticSolution s = solveStatic(sys);
+  REQUIRE(s.result.converged);
+  CHECK(s.x(BeamSystem::rootForce() + 2) == Approx(P).epsilon(1e-9));
+  CHECK(s.x(BeamSystem::rootMoment() + 1) == Approx(-P * L).epsilon(1e-9));  // (its deflection, 3e-15 m, is
+                                                                             // below the position tolerance)
 }
