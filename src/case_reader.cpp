@@ -1183,13 +1183,6 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
       fail(type_node, m.at("type"),
            "a " + type + " analysis needs a constant rotor speed, but rotor.spin_up is set",
            "no rotor.spin_up (the periodic state is at constant omega)");
-    for (const char* k : {"t_end_s", "revolutions"})
-      if (m.get(k))
-        fail(m.keyPos(k), m.at(k),
-             std::string("not used by a ") + type +
-                 " analysis: it marches until the response is periodic (analysis.periodic.max_revolutions "
-                 "bounds it)",
-             "no " + std::string(k) + " (use periodic: {max_revolutions: N})");
   }
   if (const Tree* n = m.get("periodic")) {
     if (!periodic)
@@ -1291,6 +1284,20 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     const double n = number(*revs, m.at("revolutions"), kPositive);
     need_omega("revolutions");
     a.t_end_s = n * 2.0 * std::numbers::pi / omega;
+  }
+  if (periodic && (tend || revs)) {  // the bound on each periodic solution's revolutions
+    const std::string k = tend ? "t_end_s" : "revolutions";
+    const Tree* pn = m.get("periodic");
+    if (pn && pn->find("max_revolutions"))
+      fail(m.keyPos(k), m.at(k), "give either " + k + " or periodic.max_revolutions, not both",
+           "one bound on the revolutions of a periodic solution");
+    const double nrev = a.t_end_s * omega / (2.0 * std::numbers::pi);
+    a.periodic.max_revolutions = static_cast<int>(std::max(1.0, std::ceil(nrev - 1e-9)));
+    if (a.periodic.max_revolutions < a.periodic.min_revolutions)
+      fail(tend ? *tend : *revs, m.at(k),
+           "out of range: " + fmt(nrev) + " revolutions < periodic.min_revolutions " +
+               std::to_string(a.periodic.min_revolutions),
+           "at least min_revolutions (a periodic solution needs two revolutions to compare)");
   }
   if (transient && !tend && !revs)
     fail(t, m.at("t_end_s"), "missing required key 't_end_s' (or 'revolutions')",

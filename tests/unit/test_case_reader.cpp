@@ -358,7 +358,7 @@ TEST_CASE("case reader: unknown key", "[unit]") {
              "analysis.type: trim");
   const InputError h =
       errorOf([&] { readCaseText(edit("  type: transient\n", "  type: trim\n"), "m.yaml"); });
-  checkError(h, "m.yaml", 5, "analysis.t_end_s", "not used by a trim analysis", "periodic: {max_revolutions");
+  checkError(h, "m.yaml", 4, "analysis.dt_s", "does not divide the revolution", "steps_per_rev");
   const InputError i = errorOf(
       [&] { readCaseText(edit("  omega_rad_s: 10.0\n", "  omega_rad_s: 10.0\n  blades: 0\n"), "b.yaml"); });
   checkError(i, "b.yaml", 8, "rotor.blades", "out of range", "an integer >= 1");

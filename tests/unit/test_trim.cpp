@@ -245,8 +245,13 @@ TEST_CASE("case reader: trim and periodic keys", "[unit]") {
              Contains("trim.targets: no trim target given"));
   CHECK_THAT(errorText(editRotor("  steps_per_rev: 90\n", "  dt_s: 0.001\n")),
              Contains("analysis.dt_s: dt_s 0.001 s does not divide the revolution"));
-  CHECK_THAT(errorText(editRotor("  steps_per_rev: 90\n", "  steps_per_rev: 90\n  revolutions: 3\n")),
-             Contains("analysis.revolutions: not used by a trim analysis"));
+  // revolutions (or t_end_s) bounds each periodic solution, as periodic.max_revolutions does
+  CHECK(readCaseText(editRotor("  steps_per_rev: 90\n", "  steps_per_rev: 90\n  revolutions: 10\n"), "t.yaml")
+            .analysis.periodic.max_revolutions == 10);
+  CHECK_THAT(
+      errorText(editRotor("  steps_per_rev: 90\n",
+                          "  steps_per_rev: 90\n  revolutions: 3\n  periodic: {max_revolutions: 9}\n")),
+      Contains("analysis.revolutions: give either revolutions or periodic.max_revolutions, not both"));
   CHECK_THAT(
       errorText(editRotor("  steps_per_rev: 90\n", "  steps_per_rev: 90\n  periodic: {tol_state: -1}\n")),
       Contains("analysis.periodic.tol_state: out of range"));
