@@ -217,29 +217,35 @@ private:
   int not_periodic_ = 0;
 };
 
-void writeHarmonicSinks(Outputs& out, AeroOutputs* aout, HarmonicCollector& coll, int blades) {
-  auto sink = [&coll, blades](const CsvWriter& w, const double* v, int ints) {
+/// Every row of the per-step files also feeds the harmonic analysis: quantity FILE.COLUMN, with the radial
+/// station appended for the files with one row per station (stations, span, airloads: "@r/R=0.7").
+void writeHarmonicSinks(Outputs& out, AeroOutputs* aout, HarmonicCollector& coll, int blades, double radius) {
+  auto sink = [&coll, blades, radius](const CsvWriter& w, const double* v, int ints) {
     const std::string stem = std::filesystem::path(w.path()).stem().string();
     const auto& cols = w.columns();
     const int blade = ints >= 1 ? static_cast<int>(std::llround(v[2])) : 0;
     const double psi = v[1] * kDeg + (blade >= 1 ? 2.0 * M_PI * (blade - 1) / blades : 0.0);
     std::size_t first = static_cast<std::size_t>(2 + ints);
-    std::string suffix;
-    if (stem == "stations") {  // r_over_R, r_m name the station
-      char b[32];
-      std::snprintf(b, sizeof b, "@r/R=%.4g", v[3]);
-      suffix = b;
+    double station = -1.0;                           // r/R of a per-station row
+    if (stem == "stations" || stem == "airloads") {  // columns r_m, r_over_R or r_over_R, r_m name it
+      station = stem == "stations" ? v[3] : v[4];
       first = 5;
+    } else if (stem == "span") {  // blade, element, then r_m
+      station = v[4] / radius;
+      first = 5;
+    }
+    std::string suffix;
+    if (station >= 0.0) {
+      char b[32];
+      std::snprintf(b, sizeof b, "@r/R=%.4g", station);
+      suffix = b;
     }
     for (std::size_t i = first; i < cols.size(); ++i)
       coll.add(stem + "." + cols[i] + suffix, blade, psi, v[i]);
   };
-  for (CsvWriter* w : out.writers())
-    if (w != &out.span) w->setSink(sink);
-  if (aout) {
-    aout->rotor.setSink(sink);
-    aout->inflow.setSink(sink);
-  }
+  for (CsvWriter* w : out.writers()) w->setSink(sink);
+  if (aout)
+    for (CsvWriter* w : {&aout->air, &aout->rotor, &aout->inflow}) w->setSink(sink);
 }
 
 }  // namespace
@@ -370,7 +376,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
                   spec.rotor.clockwise, spec.output.stations_r_over_R, spec.rotor.radius_m);
       std::unique_ptr<AeroOutputs> aout;
       if (aero) aout = std::make_unique<AeroOutputs>(outdir);
-      writeHarmonicSinks(out, aout.get(), coll, nb);
+      writeHarmonicSinks(out, aout.get(), coll, nb, spec.rotor.radius_m);
       march.restore(final_periodic.start_of_last);
       const int every = std::max(1, spec.output.every);
       const long first = march.step();
