@@ -138,6 +138,23 @@ TEST_CASE("trim run: converges, and a repeat run writes bit-identical files", "[
   CHECK(r.rows.size() == 72);
   CHECK(mean == Approx(last[static_cast<std::size_t>(t.column("CT_over_sigma"))]).epsilon(1e-12));
   CHECK_THAT(slurp(a / "run.yaml"), Contains("output_pass_reproduces: true"));
+  // Identical blades in a periodic state load the fixed hub only at multiples of N = 2 per revolution: the
+  // odd harmonics of the vertical hub force are the leftover transient, below 1e-3 of the 2/rev harmonic
+  // (the march stops at a configuration change of 1e-4 per revolution; observed 2.4e-4).
+  std::ifstream hs(a / "harmonics.csv");
+  std::string line;
+  double amp[4] = {0, 0, 0, 0};
+  while (std::getline(hs, line))
+    for (int n = 1; n <= 3; ++n)
+      if (line.rfind("hub_loads.Fz_N,0," + std::to_string(n) + ",", 0) == 0) {
+        std::stringstream ss(line);
+        std::string cell;
+        for (int k = 0; k < 6; ++k) std::getline(ss, cell, ',');
+        amp[n] = std::stod(cell);
+      }
+  CHECK(amp[2] > 1.0);  // a 2/rev vertical hub force of a few N
+  CHECK(amp[1] < 1e-3 * amp[2]);
+  CHECK(amp[3] < 1e-3 * amp[2]);
 }
 
 TEST_CASE("trim run: failures exit 3 with the reason and the best revolution written", "[verification]") {
