@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -280,6 +281,13 @@ inline SteadyResult steadyStart(const AnalysisSpec& an, MultiBladeSystem& sys, R
   reason = cs.reason;
   st.reason = reason.c_str();
   return st;
+}
+
+/// The first lines of run.yaml: status and reason (then the failure block, if any).
+inline void writeRunStatus(std::ostream& y, bool failed, const std::string& reason) {
+  y << std::setprecision(12);
+  y << "status: " << (failed ? "failed" : "complete") << "\n";
+  y << "reason: " << yamlString(reason) << "\n";
 }
 
 /// The lines of run.yaml common to every run after status and failure: code version, case file, wall time

@@ -424,9 +424,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   std::ofstream y(outdir + "/run.yaml");
-  y << std::setprecision(12);
-  y << "status: " << (failed ? "failed" : "complete") << "\n";
-  y << "reason: " << yamlString(reason) << "\n";
+  writeRunStatus(y, failed, reason);
   if (failed) {
     y << "failure:\n";
     if (final_periodic.step_failed) {

@@ -326,9 +326,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   std::ofstream y(outdir + "/run.yaml");
-  y << std::setprecision(12);
-  y << "status: " << (failed ? "failed" : "complete") << "\n";
-  y << "reason: " << yamlString(reason) << "\n";
+  writeRunStatus(y, failed, reason);
   if (failed) {
     y << "failure:\n  step: " << fail_step << "\n  time_s: " << fail_time << "\n  residual_norm: " << fail_res
       << "\n  residual_norm_definition: \"max |F_i| / scale_i (scaled inf-norm)\"\n"
