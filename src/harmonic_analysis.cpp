@@ -34,7 +34,8 @@ void HarmonicCollector::add(const std::string& quantity, int blade, double psi, 
   auto it = index_.find(key);
   if (it == index_.end()) {
     it = index_.emplace(key, series_.size()).first;
-    series_.push_back(Series{quantity, blade, {}, {}});
+    const std::size_t rank = rank_.emplace(quantity, rank_.size()).first->second;
+    series_.push_back(Series{quantity, blade, rank, {}, {}});
   }
   Series& s = series_[it->second];
   s.psi.push_back(psi);
@@ -45,18 +46,9 @@ std::vector<HarmonicCollector::Row> HarmonicCollector::rows() const {
   // quantities in first-seen order, blades ascending within a quantity
   std::vector<std::size_t> order(series_.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::vector<std::size_t> first(series_.size());
-  for (std::size_t i = 0; i < series_.size(); ++i) {
-    first[i] = i;
-    for (std::size_t j = 0; j < i; ++j)
-      if (series_[j].quantity == series_[i].quantity) {
-        first[i] = first[j];
-        break;
-      }
-  }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (first[a] != first[b]) return first[a] < first[b];
-    return series_[a].blade < series_[b].blade;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::make_pair(series_[a].rank, series_[a].blade) <
+           std::make_pair(series_[b].rank, series_[b].blade);
   });
   std::vector<Row> out;
   for (std::size_t i : order) {

@@ -38,17 +38,18 @@ public:
   /// Samples of one quantity (in order), for peak-to-peak figures.
   const std::vector<double>* samples(const std::string& quantity, int blade) const;
   void write(const std::string& path) const;
-  int nMax() const { return n_max_; }
 
 private:
   struct Series {
     std::string quantity;
     int blade = 0;
+    std::size_t rank = 0;  // order in which its quantity was first seen
     std::vector<double> psi, x;
   };
   int n_max_;
   std::vector<Series> series_;
   std::map<std::pair<std::string, int>, std::size_t> index_;
+  std::map<std::string, std::size_t> rank_;
 };
 
 }  // namespace rotorsim

@@ -80,7 +80,6 @@ public:
   const MarchStatistics& statistics() const { return stats_; }
   const Bdf2Result& failure() const { return last_; }
   MultiBladeSystem& system() { return sys_; }
-  RotorAerodynamics* aero() { return aero_; }
 
 private:
   MultiBladeSystem& sys_;
