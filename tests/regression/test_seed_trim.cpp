@@ -6,13 +6,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/simulation/simulation.hpp"
+#include "support/output_files.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR
 #error "ROTORSIM_SOURCE_DIR must name the project's source directory"
@@ -23,14 +22,9 @@
 
 namespace fs = std::filesystem;
 using namespace rotorsim;
+using rotorsim::test::slurp;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 double lastValue(const CsvTable& t, const char* column) {
   return t.rows.back()[static_cast<std::size_t>(t.column(column))];
 }

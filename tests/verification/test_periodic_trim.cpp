@@ -6,8 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "rotorsim/core/csv_table.hpp"
@@ -16,6 +14,7 @@
 #include "rotorsim/simulation/simulation.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
+#include "support/output_files.hpp"
 
 #ifndef ROTORSIM_TEST_OUTPUT_DIR
 #define ROTORSIM_TEST_OUTPUT_DIR "."
@@ -24,6 +23,9 @@
 namespace fs = std::filesystem;
 using namespace rotorsim;
 using Catch::Matchers::Contains;
+using rotorsim::test::harmonic;
+using rotorsim::test::readHarmonics;
+using rotorsim::test::slurp;
 
 namespace {
 
@@ -65,13 +67,6 @@ std::string smallRotor(const std::string& type, const std::string& extra_analysi
       "output: {stations_r_over_R: [0.7]}\n";
   if (type == "trim") s += "trim:\n" + trim;
   return s;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 fs::path outDir(const std::string& name) {
@@ -141,17 +136,11 @@ TEST_CASE("trim run: converges, and a repeat run writes bit-identical files", "[
   // Identical blades in a periodic state load the fixed hub only at multiples of N = 2 per revolution: the
   // odd harmonics of the vertical hub force are the leftover transient, below 1e-3 of the 2/rev harmonic
   // (the march stops at a configuration change of 1e-4 per revolution; observed 2.4e-4).
-  std::ifstream hs(a / "harmonics.csv");
-  std::string line;
+  const auto hh = readHarmonics((a / "harmonics.csv").string());
   double amp[4] = {0, 0, 0, 0};
-  while (std::getline(hs, line))
-    for (int n = 1; n <= 3; ++n)
-      if (line.rfind("hub_loads.Fz_N,0," + std::to_string(n) + ",", 0) == 0) {
-        std::stringstream ss(line);
-        std::string cell;
-        for (int k = 0; k < 6; ++k) std::getline(ss, cell, ',');
-        amp[n] = std::stod(cell);
-      }
+  for (int n = 1; n <= 3; ++n)
+    amp[n] =
+        std::hypot(harmonic(hh, "hub_loads.Fz_N", 0, n, false), harmonic(hh, "hub_loads.Fz_N", 0, n, true));
   CHECK(amp[2] > 1.0);  // a 2/rev vertical hub force of a few N
   CHECK(amp[1] < 1e-3 * amp[2]);
   CHECK(amp[3] < 1e-3 * amp[2]);
@@ -238,17 +227,9 @@ TEST_CASE("periodic run: a blade without a flap hinge flaps by its tip-equivalen
     ++n;
   }
   REQUIRE(n == 72);
-  std::ifstream h(d / "harmonics.csv");
-  std::string line;
-  double hb[3] = {0, 0, 0};
-  while (std::getline(h, line)) {
-    if (line.rfind("beta_deg,1,0,", 0) == 0) hb[0] = std::stod(line.substr(13));
-    if (line.rfind("beta_deg,1,1,", 0) == 0) {
-      const std::string rest = line.substr(13);
-      hb[1] = std::stod(rest);
-      hb[2] = std::stod(rest.substr(rest.find(',') + 1));
-    }
-  }
+  const auto hh = readHarmonics((d / "harmonics.csv").string());
+  const double hb[3] = {harmonic(hh, "beta_deg", 1, 0, false), harmonic(hh, "beta_deg", 1, 1, false),
+                        harmonic(hh, "beta_deg", 1, 1, true)};
   CHECK(std::abs(b0 / n) > 0.1);  // the blade cones: the comparison is not vacuous
   // tip.csv carries 12 significant digits: agreement to 1e-9 deg
   CHECK(hb[0] == Approx(b0 / n).margin(1e-9));

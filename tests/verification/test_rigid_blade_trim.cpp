@@ -33,6 +33,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "output_files.hpp"
 #include "rigid_flap_reference.hpp"
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
@@ -40,6 +41,9 @@
 
 using namespace rotorsim;
 namespace rf = rotorsim::test::rigid_flap;
+using rotorsim::test::harmonic;
+using rotorsim::test::Harmonics;
+using rotorsim::test::readHarmonics;
 
 namespace {
 
@@ -142,35 +146,6 @@ std::string rigCase(const std::string& name, const std::string& analysis_type, c
     << "  every: 10\n"
     << trim;
   return y.str();
-}
-
-/// harmonics.csv: (quantity, blade, n) → (cos, sin). Its first column is text, so it is split by hand.
-using Harmonics = std::map<std::tuple<std::string, int, int>, std::pair<double, double>>;
-Harmonics readHarmonics(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string line;
-  std::getline(in, line);
-  REQUIRE(line.rfind("quantity,blade,n,cos,sin", 0) == 0);
-  Harmonics h;
-  while (std::getline(in, line)) {
-    std::stringstream s(line);
-    std::string q, blade, n, c, sn;
-    std::getline(s, q, ',');
-    std::getline(s, blade, ',');
-    std::getline(s, n, ',');
-    std::getline(s, c, ',');
-    std::getline(s, sn, ',');
-    h[{q, std::stoi(blade), std::stoi(n)}] = {std::stod(c), std::stod(sn)};
-  }
-  return h;
-}
-
-double harmonic(const Harmonics& h, const std::string& q, int blade, int n, bool sine) {
-  const auto it = h.find({q, blade, n});
-  INFO("harmonics.csv: " << q << ", blade " << blade << ", n " << n);
-  REQUIRE(it != h.end());
-  return sine ? it->second.second : it->second.first;
 }
 
 /// β0, β1c, β1s (rad) of blade 1 and the mean C_T/σ of the final revolution.
