@@ -38,7 +38,7 @@ endif()
 
 # ---- The library ------------------------------------------------------------------------------------------
 include(GNUInstallDirs)
-file(GLOB ROTORSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE ROTORSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rotorsim_lib STATIC ${ROTORSIM_SOURCES})
 add_library(rotorsim::rotorsim ALIAS rotorsim_lib)
 set_target_properties(rotorsim_lib PROPERTIES OUTPUT_NAME rotorsim EXPORT_NAME rotorsim)

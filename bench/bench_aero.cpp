@@ -16,7 +16,7 @@ using namespace rotorsim;
 
 namespace {
 double perRev(const CaseSpec& spec, double revs, bool with_aero) {
-  const auto rotor = makeRotor(spec, spec.rotor.omega_rad_s);
+  const auto rotor = makeRotor(RotorModel::fromCase(spec), spec.rotor.omega_rad_s);
   std::unique_ptr<RotorAerodynamics> aero;
   if (with_aero) aero = std::make_unique<RotorAerodynamics>(spec.rotor, spec.flight, *rotor);
   auto lin = makeKluSolver();

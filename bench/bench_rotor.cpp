@@ -22,7 +22,7 @@ struct Cost {
 };
 
 Cost integrate(const CaseSpec& spec, double revs) {
-  const auto rotor = makeRotor(spec, spec.rotor.omega_rad_s);
+  const auto rotor = makeRotor(RotorModel::fromCase(spec), spec.rotor.omega_rad_s);
   auto lin = makeKluSolver();
   NewtonOptions no;
   NewtonSolver newton(*rotor, *lin, no);

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "rotorsim/io/case_reader.hpp"
-#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/io/run_case.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR
 #error "ROTORSIM_SOURCE_DIR must name the project's source directory"

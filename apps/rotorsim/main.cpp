@@ -10,7 +10,7 @@
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_reader.hpp"
-#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/io/run_case.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
-#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/io/run_case.hpp"
 #include "support/output_files.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR

@@ -7,21 +7,7 @@
 
 namespace rotorsim::testing {
 
-inline SectionStation diagonalSection(double r, const Eigen::Matrix<double, 6, 1>& k, double mu,
-                                      const Eigen::Vector3d& inertia,
-                                      const Eigen::Vector2d& cg = Eigen::Vector2d::Zero()) {
-  SectionStation s;
-  s.r_m = r;
-  s.stiffness = k.asDiagonal();
-  s.compliance = k.cwiseInverse().asDiagonal();
-  s.mass.setZero();
-  s.mass.topLeftCorner<3, 3>() = mu * Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d xi(0.0, cg(0), cg(1));
-  s.mass.topRightCorner<3, 3>() = -mu * skew(xi);
-  s.mass.bottomLeftCorner<3, 3>() = mu * skew(xi);
-  s.mass.bottomRightCorner<3, 3>() = inertia.asDiagonal();
-  return s;
-}
+// diagonalSection (a 6×6 diagonal stiffness and lumped mass) is the library's: model/section_properties.hpp.
 
 /// The seed's Table 1 section: μ = 0.2 kg/m, i = (1e-4, 1e-6, 1e-4), K = (1e6, 1e20, 1e20, 50, 50, 1000).
 inline SectionStation seedSection(double r) {

@@ -201,7 +201,7 @@ TEST_CASE("Beam Jacobian = finite differences with the hinge and pitch-link unkn
   ctl.cyclic_sin_rad = -0.02;
   c.rotor.blade = twistedBlade(4);
   c.rotor.blade.root_radius_m = 0.1;
-  const auto rotor = makeRotor(c, c.rotor.omega_rad_s);
+  const auto rotor = makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s);
   BeamSystem& sys = rotor->blade(0);
   std::srand(21);
   Eigen::VectorXd x = 0.3 * Eigen::VectorXd::Random(sys.size());

@@ -38,7 +38,7 @@ loads:
   CHECK(d.values[0](2) == 2.0);
   CHECK(d.values[0](1) == -0.3);
   CHECK(d.values[0](3) == 0.05);
-  const auto rotor = makeRotor(c, 0.0);
+  const auto rotor = makeRotor(RotorModel::fromCase(c), 0.0);
   auto lin = makeKluSolver();
   NewtonSolver newton(*rotor, *lin, NewtonOptions{});
   Eigen::VectorXd x = rotor->undeformedState(0.0, false);

@@ -41,7 +41,7 @@ struct Steady {
 };
 
 Steady steady(const CaseSpec& c) {
-  Steady s{makeRotor(c, c.rotor.omega_rad_s), {}};
+  Steady s{makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s), {}};
   auto lin = makeKluSolver();
   NewtonSolver newton(*s.rotor, *lin, NewtonOptions{});
   s.x = s.rotor->undeformedState(0.0, true);

@@ -42,7 +42,7 @@ TEST_CASE("Forward flight: dynamic inflow settles on Glauert momentum for the me
     c.rotor.inflow.harmonics = 2;
     c.rotor.inflow.radial_shapes = 4;
     c.flight.advance_ratio = 0.15;
-    const auto rotor = makeRotor(c, c.rotor.omega_rad_s);
+    const auto rotor = makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s);
     RotorAerodynamics aero(c.rotor, c.flight, *rotor);
     auto lin = makeKluSolver();
     NewtonSolver newton(*rotor, *lin, NewtonOptions{});

@@ -44,7 +44,7 @@ Hover hover(const std::function<double(double)>& pitch, bool tip_loss, double cu
   a.gauss_points = 3;
   a.stations = airfoils;
   c.rotor.inflow.model = InflowSpec::Model::Uniform;
-  const auto rotor = makeRotor(c, kOmega);
+  const auto rotor = makeRotor(RotorModel::fromCase(c), kOmega);
   RotorAerodynamics aero(c.rotor, c.flight, *rotor);
   auto lin = makeKluSolver();
   NewtonSolver newton(*rotor, *lin, NewtonOptions{});

@@ -10,8 +10,8 @@
 
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/io/run_case.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
-#include "rotorsim/simulation/simulation.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
 #include "support/output_files.hpp"
@@ -79,7 +79,7 @@ fs::path outDir(const std::string& name) {
 
 TEST_CASE("periodic march: a resumed march is bit-identical to an uninterrupted one", "[verification]") {
   const CaseSpec spec = readCaseText(smallRotor("periodic"), "small.yaml");
-  const auto rotor = makeRotor(spec, spec.rotor.omega_rad_s);
+  const auto rotor = makeRotor(RotorModel::fromCase(spec), spec.rotor.omega_rad_s);
   auto lin = makeKluSolver();
   NewtonOptions no;
   NewtonSolver newton(*rotor, *lin, no);

@@ -11,7 +11,7 @@
 #include "rotorsim/aero/lifting_line_section.hpp"
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
-#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/io/run_case.hpp"
 
 #ifndef ROTORSIM_TEST_OUTPUT_DIR
 #define ROTORSIM_TEST_OUTPUT_DIR "."

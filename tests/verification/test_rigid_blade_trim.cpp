@@ -37,7 +37,7 @@
 #include "rigid_flap_reference.hpp"
 #include "rotorsim/core/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
-#include "rotorsim/simulation/simulation.hpp"
+#include "rotorsim/io/run_case.hpp"
 
 using namespace rotorsim;
 namespace rf = rotorsim::test::rigid_flap;

@@ -22,7 +22,7 @@
 
 #include "rotorsim/assembly/dae_system.hpp"
 #include "rotorsim/hub/articulated_root.hpp"
-#include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/model/applied_loads.hpp"
 #include "rotorsim/structure/beam_element.hpp"
 #include "rotorsim/structure/beam_model.hpp"
 

@@ -19,7 +19,8 @@
 #include "rotorsim/aero/airfoil_table.hpp"
 #include "rotorsim/assembly/multi_blade_system.hpp"
 #include "rotorsim/inflow/inflow_input.hpp"
-#include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/model/flight.hpp"
+#include "rotorsim/model/rotor.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 
 namespace rotorsim {

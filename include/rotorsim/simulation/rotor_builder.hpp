@@ -4,13 +4,13 @@
 #include <memory>
 
 #include "rotorsim/assembly/multi_blade_system.hpp"
-#include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/simulation/rotor_model.hpp"
 
 namespace rotorsim {
 
 /// The articulated root from the case's hinges and control system (precone applied).
 ArticulatedRoot makeArticulatedRoot(const RotorSpec& r, const BeamModel& model);
 /// All blades of the case at spin rate `omega` (the case's spin-up function still multiplies it).
-std::unique_ptr<MultiBladeSystem> makeRotor(const CaseSpec& spec, double omega);
+std::unique_ptr<MultiBladeSystem> makeRotor(const RotorModel& model, double omega);
 
 }  // namespace rotorsim

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/model/blade.hpp"
 
 namespace rotorsim {
 

@@ -19,8 +19,8 @@ struct HarmonicCoefficients {
 /// Coefficients of the samples x[k] at azimuths psi[k] (rad), k = 0 … count−1, evenly spaced over one period.
 HarmonicCoefficients harmonicCoefficients(const double* psi, const double* x, int count, int n_max);
 
-/// Collects samples of many named quantities over one revolution and writes harmonics.csv
-/// (`quantity, blade, n, cos, sin, amplitude, phase_deg`). Blade quantities (blade ≥ 1) are analysed on
+/// Collects samples of many named quantities over one revolution; rows() gives their coefficients (the rows
+/// of harmonics.csv). Blade quantities (blade ≥ 1) are analysed on
 /// the blade's own azimuth ψ_m, rotor and fixed-frame quantities (blade 0) on the rotor azimuth ψ.
 class HarmonicCollector {
 public:
@@ -37,7 +37,6 @@ public:
   HarmonicCoefficients coefficients(const std::string& quantity, int blade) const;
   /// Samples of one quantity (in order), for peak-to-peak figures.
   const std::vector<double>* samples(const std::string& quantity, int blade) const;
-  void write(const std::string& path) const;
 
 private:
   struct Series {

@@ -65,6 +65,13 @@ public:
   /// March one revolution. False if a step failed (failure() says where and why; the state is left at the
   /// last converged step).
   bool revolution(RevolutionOutputs& out, const StepObserver& observe = {}, bool record_sections = false);
+  /// March `steps` steps (a transient: any number, not tied to revolutions); the aerodynamic sections are
+  /// recorded at every `record_every`-th step and the last (0: never). False if a step failed or a stop
+  /// was requested.
+  bool advance(long steps, const StepObserver& observe = {}, int record_every = 0);
+  /// Ask the march to stop after the current step (from an observer).
+  void requestStop() { stop_ = true; }
+  bool stopped() const { return stop_; }
 
   /// Called before every step with its time (e.g. a control schedule); empty: nothing.
   void setBeforeStep(std::function<void(double)> f) { before_step_ = std::move(f); }
@@ -82,6 +89,7 @@ public:
   MultiBladeSystem& system() { return sys_; }
 
 private:
+  bool run(long steps, const StepObserver& observe, int record_every, bool collect);
   MultiBladeSystem& sys_;
   NewtonSolver& newton_;
   RotorAerodynamics* aero_;
@@ -94,6 +102,7 @@ private:
   std::function<void(double)> before_step_;
   Bdf2Result last_;
   MarchStatistics stats_;
+  bool stop_ = false;
 };
 
 }  // namespace rotorsim

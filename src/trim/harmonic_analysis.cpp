@@ -5,8 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "rotorsim/io/csv_writer.hpp"
-
 namespace rotorsim {
 
 HarmonicCoefficients harmonicCoefficients(const double* psi, const double* x, int count, int n_max) {
@@ -72,23 +70,6 @@ HarmonicCoefficients HarmonicCollector::coefficients(const std::string& quantity
 const std::vector<double>* HarmonicCollector::samples(const std::string& quantity, int blade) const {
   const auto it = index_.find(std::make_pair(quantity, blade));
   return it == index_.end() ? nullptr : &series_[it->second].x;
-}
-
-void HarmonicCollector::write(const std::string& path) const {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
-  std::fputs("quantity,blade,n,cos,sin,amplitude,phase_deg\n", f);
-  for (const Row& r : rows()) {
-    if (!std::isfinite(r.cos) || !std::isfinite(r.sin)) {
-      std::fclose(f);
-      throw NonFiniteOutput("non-finite harmonic of " + r.quantity + " in " + path);
-    }
-    const double amp = std::hypot(r.cos, r.sin);
-    const double phase = amp > 0 ? std::atan2(r.sin, r.cos) * 180.0 / M_PI : 0.0;
-    std::fprintf(f, "%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
-                 r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
-  }
-  std::fclose(f);
 }
 
 }  // namespace rotorsim

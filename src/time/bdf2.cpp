@@ -44,7 +44,8 @@ Bdf2Result integrateBdf2(DaeSystem& sys, NewtonSolver& newton, Eigen::VectorXd& 
     if (on_step && !on_step(n, t, x)) {
       res.failed_step = n;
       res.failed_time = t;
-      res.reason = "output failed";
+      res.reason = "stopped after the step";
+      res.x_previous = x2;
       return res;
     }
   }

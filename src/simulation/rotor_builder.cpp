@@ -61,7 +61,7 @@ ArticulatedRoot makeArticulatedRoot(const RotorSpec& r, const BeamModel& model) 
   return a;
 }
 
-std::unique_ptr<MultiBladeSystem> makeRotor(const CaseSpec& spec, double omega) {
+std::unique_ptr<MultiBladeSystem> makeRotor(const RotorModel& spec, double omega) {
   std::vector<std::unique_ptr<BeamSystem>> blades;
   const RotorSpec& r = spec.rotor;
   for (int m = 0; m < r.blades; ++m) {

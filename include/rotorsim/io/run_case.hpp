@@ -1,5 +1,6 @@
-// The object that runs one case: builds the model and the system, solves (static, transient, modes, periodic
-// or trim), and writes the output folder of CASE_FORMAT.md (run.yaml, tip.csv, root_loads.csv, span.csv).
+// runCase: what the CLI's `run` does — the analysis the case names (simulation/rotor_analysis.hpp), its
+// results streamed into the output folder of CASE_FORMAT.md as they are computed (io/output_folder.hpp),
+// then run.yaml; progress on stderr when asked.
 #pragma once
 #include <string>
 

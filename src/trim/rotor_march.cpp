@@ -51,15 +51,20 @@ void RotorMarch::start(const Eigen::VectorXd& x0) {
   if (aero_) aero_->computeLoads(0.0, x_);
 }
 
-bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe, bool record_sections) {
+bool RotorMarch::advance(long steps, const StepObserver& observe, int record_every) {
+  return run(steps, observe, record_every, false);
+}
+
+bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, bool collect) {
   newton_.invalidate();
   newton_.options().modified = modified_;
+  stop_ = false;
   x_start_ = x_;
   Bdf2Options bo;
   bo.dt = dt_;
   bo.first_step = step_;
   bo.x_previous = &x_prev_;
-  bo.t_end = static_cast<double>(step_ + steps_per_rev_) * dt_;
+  bo.t_end = static_cast<double>(step_ + steps) * dt_;
   bo.before_step = [&](double t, const Eigen::VectorXd& xp) {
     if (before_step_) before_step_(t);
     if (aero_) {
@@ -78,14 +83,17 @@ bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe,
     const auto k = static_cast<std::size_t>(n - first - 1);
     if (aero_) {
       const auto t0 = Clock::now();
-      aero_->computeLoads(t, xs, record_sections);
+      const bool record = record_every > 0 && ((n - first) % record_every == 0 || n - first == steps);
+      aero_->computeLoads(t, xs, record);
       stats_.airloads_s += seconds(Clock::now() - t0);
     }
-    psi_[k] = sys_.blade(0).azimuth(t);
-    for (int m = 0; m < nb; ++m)
-      beta_[k * static_cast<std::size_t>(nb) + static_cast<std::size_t>(m)] =
-          bladeFlapping(sys_.blade(m), sys_.part(xs, m));
-    ct_[k] = aero_ ? aero_->totals().CT_over_sigma : 0.0;
+    if (collect) {
+      psi_[k] = sys_.blade(0).azimuth(t);
+      for (int m = 0; m < nb; ++m)
+        beta_[k * static_cast<std::size_t>(nb) + static_cast<std::size_t>(m)] =
+            bladeFlapping(sys_.blade(m), sys_.part(xs, m));
+      ct_[k] = aero_ ? aero_->totals().CT_over_sigma : 0.0;
+    }
     if (observe) {
       // Ẋ of the step's BDF formula (backward Euler on the very first step)
       if (n == 1)
@@ -96,21 +104,27 @@ bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe,
     }
     xprev2_ = xlast;
     xlast = xs;
-    return true;
+    return !stop_;
   });
   stats_.newton_iterations += last_.newton_iterations;
   stats_.factorizations += last_.factorizations;
   stats_.max_iterations_per_step = std::max(stats_.max_iterations_per_step, last_.max_iterations_per_step);
-  if (!last_.completed) {
+  if (!last_.completed || stop_) {
     stats_.steps += std::max(0L, last_.steps - first);
     step_ = std::max(first, last_.steps);
     x_prev_ = last_.x_previous;
     return false;
   }
-  stats_.steps += steps_per_rev_;
-  stats_.revolutions += 1;
-  step_ = first + steps_per_rev_;
+  stats_.steps += steps;
+  step_ = first + steps;
   x_prev_ = last_.x_previous;
+  return true;
+}
+
+bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe, bool record_sections) {
+  if (!run(steps_per_rev_, observe, record_sections ? 1 : 0, true)) return false;
+  stats_.revolutions += 1;
+  const int nb = sys_.blades();
   // trim outputs of the revolution
   out = RevolutionOutputs{};
   double ct = 0;

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kRpmToRadS = 2.0 * std::numbers::pi / 60.0;
-constexpr double kRigidShear = 1.0e20;  // default GA: effectively shear-rigid (its compliance is 1e-20)
+constexpr double kRigidShear = kRigidShearStiffness;
 constexpr int kMaxElements = 100000;
 constexpr double kPositionTol = 1.0e-9;  // relative (to max(1 m, tip radius)) tolerance on radial stations
 
@@ -590,12 +590,6 @@ std::string firstAsymmetry(const Matrix6d& a) {
   return {};
 }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v(2), v(1), v(2), 0.0, -v(0), -v(1), v(0), 0.0;
-  return s;
-}
-
 // -------------------------------------------------------------------------------------- time functions --
 
 TimeFunction Reader::timeFunction(const Tree& t, const std::string& path) const {
@@ -737,12 +731,7 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
   // Stiffness and compliance.
   if (sform == "stiffness_diag") {
     const auto k = numbers(*m.get("stiffness_diag"), m.at("stiffness_diag"), 6, kPositive);
-    s.stiffness.setZero();
-    s.compliance.setZero();
-    for (int i = 0; i < 6; ++i) {
-      s.stiffness(i, i) = k[static_cast<std::size_t>(i)];
-      s.compliance(i, i) = 1.0 / k[static_cast<std::size_t>(i)];
-    }
+    setDiagonalStiffness(s, Eigen::Matrix<double, 6, 1>(k.data()));
   } else if (sform == "stiffness" || sform == "compliance") {
     const Tree& node = *m.get(sform);
     const std::string kp = m.at(sform);
@@ -767,25 +756,16 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
     std::vector<double> tc = {0.0, 0.0}, sc = {0.0, 0.0};
     if (const Tree* n = m.get("tension_centre_m")) tc = numbers(*n, m.at("tension_centre_m"), 2);
     if (const Tree* n = m.get("shear_centre_m")) sc = numbers(*n, m.at("shear_centre_m"), 2);
-    const double x2t = tc[0], x3t = tc[1], x2s = sc[0], x3s = sc[1];
-    // e_loc = T e_ref; K = T^T D T = sum_k D_k t_k t_k^T with t_k the rows of T; S = T^-1 D^-1 T^-T =
-    // sum_k (1/D_k) c_k c_k^T with c_k the columns of T^-1 = 2I - T (T - I is nilpotent of order 2).
-    using V6 = Eigen::Matrix<double, 6, 1>;
-    Matrix6d T = Matrix6d::Identity();
-    T(0, 4) = x3t;
-    T(0, 5) = -x2t;
-    T(1, 3) = -x3s;
-    T(2, 3) = x2s;
-    const Matrix6d Tinv = 2.0 * Matrix6d::Identity() - T;
-    const V6 D = (V6() << EA, GAc, GAf, GJ, EIf, EIl).finished();
-    s.stiffness.setZero();
-    s.compliance.setZero();
-    for (int k = 0; k < 6; ++k) {
-      const V6 row = T.row(k).transpose();
-      const V6 col = Tinv.col(k);
-      s.stiffness += D(k) * (row * row.transpose());
-      s.compliance += (1.0 / D(k)) * (col * col.transpose());
-    }
+    EngineeringStiffness e;
+    e.EA_N = EA;
+    e.GJ_Nm2 = GJ;
+    e.EI_flap_Nm2 = EIf;
+    e.EI_lag_Nm2 = EIl;
+    e.GA_chord_N = GAc;
+    e.GA_flap_N = GAf;
+    e.tension_centre_m = Eigen::Vector2d(tc[0], tc[1]);
+    e.shear_centre_m = Eigen::Vector2d(sc[0], sc[1]);
+    setEngineeringStiffness(s, e);
   }
 
   // Mass.
@@ -808,19 +788,8 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
     if (const Tree* n = m.get("cg_offset_m")) cg = numbers(*n, m.at("cg_offset_m"), 2);
     const bool about_cg =
         m.get("inertia_about_cg") ? boolean(*m.get("inertia_about_cg"), m.at("inertia_about_cg")) : false;
-    const Eigen::Vector3d xi(0.0, cg[0], cg[1]);
-    Eigen::Matrix3d inertia = Eigen::Vector3d(idiag[0], idiag[1], idiag[2]).asDiagonal();
-    if (about_cg) {  // parallel axis: i_ref = i_cg + mu (|xi|^2 I - xi xi^T)
-      inertia(0, 0) += mu * (cg[0] * cg[0] + cg[1] * cg[1]);
-      inertia(1, 1) += mu * cg[1] * cg[1];
-      inertia(2, 2) += mu * cg[0] * cg[0];
-      inertia(1, 2) = inertia(2, 1) = -mu * cg[0] * cg[1];
-    }
-    s.mass.setZero();
-    s.mass.topLeftCorner<3, 3>() = mu * Eigen::Matrix3d::Identity();
-    s.mass.topRightCorner<3, 3>() = -mu * skew(xi);
-    s.mass.bottomLeftCorner<3, 3>() = mu * skew(xi);
-    s.mass.bottomRightCorner<3, 3>() = inertia;
+    setLumpedMass(s, mu, Eigen::Vector3d(idiag[0], idiag[1], idiag[2]), Eigen::Vector2d(cg[0], cg[1]),
+                  about_cg);
     if (!positiveDefinite(s.mass, nullptr))
       fail(m.keyPos("inertia_diag"), path,
            "the mass matrix of the station at r_m = " + fmt(s.r_m) + " is not positive definite",

@@ -1,20 +1,15 @@
-// analysis.type periodic | trim (CASE_FORMAT.md): the periodic march, wind-tunnel trim, and the outputs of
-// the final revolution (re-marched from its starting snapshot with every writer on, so the files and the
-// trim figures come from the same revolution bit for bit).
+// analysis.type periodic | trim (CASE_FORMAT.md): the periodic march, wind-tunnel trim, and the channels of
+// the final revolution (re-marched from its starting snapshot with every channel on, so the channels and the
+// trim figures come from the same revolution bit for bit). Results in memory only.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <memory>
 
-#include "output_writers.hpp"
-#include "periodic_run.hpp"
-#include "rotorsim/io/resolved_case_writer.hpp"
-#include "rotorsim/simulation/rotor_builder.hpp"
-#include "rotorsim/solve/steady_solver.hpp"
+#include "analysis_setup.hpp"
+#include "channel_sampler.hpp"
+#include "rotorsim/simulation/rotor_analysis.hpp"
 #include "rotorsim/trim/harmonic_analysis.hpp"
 #include "rotorsim/trim/periodic_solver.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
@@ -72,7 +67,7 @@ int controlSlot(TrimSpec::Control c) {
 }
 
 /// The periodic tolerances of the case (under trim: a tenth of the trim tolerances unless given).
-PeriodicOptions periodicOptions(const CaseSpec& spec) {
+PeriodicOptions periodicOptions(const AnalysisSettings& spec) {
   const PeriodicSpec& p = spec.analysis.periodic;
   const bool trimming = spec.analysis.type == AnalysisSpec::Type::Trim;
   PeriodicOptions o;
@@ -217,103 +212,75 @@ private:
   int not_periodic_ = 0;
 };
 
-/// Every row of the per-step files also feeds the harmonic analysis: quantity FILE.COLUMN, with the radial
-/// station appended for the files with one row per station (stations, span, airloads: "@r/R=0.7").
-void writeHarmonicSinks(Outputs& out, AeroOutputs* aout, HarmonicCollector& coll, int blades, double radius) {
-  auto sink = [&coll, blades, radius](const CsvWriter& w, const double* v, int ints) {
-    const std::string stem = std::filesystem::path(w.path()).stem().string();
-    const auto& cols = w.columns();
-    const int blade = ints >= 1 ? static_cast<int>(std::llround(v[2])) : 0;
-    const double psi = v[1] * kDeg + (blade >= 1 ? 2.0 * M_PI * (blade - 1) / blades : 0.0);
-    std::size_t first = static_cast<std::size_t>(2 + ints);
-    double station = -1.0;                           // r/R of a per-station row
-    if (stem == "stations" || stem == "airloads") {  // columns r_m, r_over_R or r_over_R, r_m name it
-      station = stem == "stations" ? v[3] : v[4];
-      first = 5;
-    } else if (stem == "span") {  // blade, element, then r_m
-      station = v[4] / radius;
-      first = 5;
-    }
-    std::string suffix;
-    if (station >= 0.0) {
-      char b[32];
-      std::snprintf(b, sizeof b, "@r/R=%.4g", station);
-      suffix = b;
-    }
-    for (std::size_t i = first; i < cols.size(); ++i)
-      coll.add(stem + "." + cols[i] + suffix, blade, psi, v[i]);
-  };
-  for (CsvWriter* w : out.writers()) w->setSink(sink);
-  if (aout)
-    for (CsvWriter* w : {&aout->air, &aout->rotor, &aout->inflow}) w->setSink(sink);
-}
-
 }  // namespace
 
-RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool show_progress) {
+AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings& spec, bool trimming,
+                                const AnalysisObserver& observe) {
   const auto t_start = std::chrono::steady_clock::now();
-  RunSummary sum;
+  AnalysisResult res;
+  res.analysis = trimming ? "trim" : "periodic";
   const auto& an = spec.analysis;
-  const bool trimming = an.type == AnalysisSpec::Type::Trim;
-  const auto rotor = makeRotor(spec, spec.rotor.omega_rad_s);
-  MultiBladeSystem& sys = *rotor;
-  auto lin = makeSolver(an.linear_solver);
-  NewtonOptions nopt;
-  nopt.tol = an.newton.tol;
-  nopt.max_iter = an.newton.max_iter;
-  nopt.modified = false;  // the steady start uses full Newton
-  NewtonSolver newton(sys, *lin, nopt);
-  const bool modified = an.jacobian_update == AnalysisSpec::JacobianUpdate::Modified;
-  std::unique_ptr<RotorAerodynamics> aero;
-  if (spec.rotor.aero.enabled) {
-    aero = std::make_unique<RotorAerodynamics>(spec.rotor, spec.flight, sys);
-    std::ofstream af(outdir + "/airfoil_used.csv");
-    aero->writeAirfoils(af);
-  }
+  AnalysisSetup su(model, spec, model.rotor.omega_rad_s);
+  MultiBladeSystem& sys = *su.rotor;
+  NewtonSolver& newton = *su.newton;
+  su.withAerodynamics(model, res);
+  RotorAerodynamics* aero = su.aero.get();
   const int nb = sys.blades();
   const int S = an.steps_per_rev;
+  RunStatistics& rs = res.statistics;
 
   const PeriodicOptions popt = periodicOptions(spec);
 
   std::string reason;
   bool failed = false;
-  SteadyResult steady;
   std::string coupled_reason;
   Eigen::VectorXd x = sys.undeformedState(0.0, false);
   if (an.initial_state == AnalysisSpec::InitialState::Steady) {
-    steady = steadyStart(an, sys, aero.get(), newton, x, coupled_reason);
+    const SteadyResult steady = steadyStart(an, sys, aero, newton, x, coupled_reason);
+    rs.steady_load_steps = steady.load_steps;
+    rs.steady_newton_iterations = steady.newton_iterations;
+    rs.newton_iterations += steady.newton_iterations;
     if (!steady.converged) {
       failed = true;
       reason = std::string("steady start failed: ") + steady.reason;
     }
   }
-  sum.newton_iterations += steady.newton_iterations;
 
-  RotorMarch march(sys, newton, aero.get(), S, an.dt_s, modified);
+  RotorMarch march(sys, newton, aero, S, an.dt_s, su.modified);
   march.start(x);
 
-  // revolutions.csv: every revolution marched (all periodic solutions, finite differences included)
-  CsvWriter revs(outdir + "/revolutions.csv", {"revolution", "time_s", "solution", "CT_over_sigma",
-                                               "beta_0_deg", "beta_1c_deg", "beta_1s_deg", "state_change"});
+  // revolutions: every revolution marched (all periodic solutions, finite differences included)
+  ChannelTable& revs = res.channels.add(
+      ChannelTable("revolutions", {"revolution", "time_s", "solution", "CT_over_sigma", "beta_0_deg",
+                                   "beta_1c_deg", "beta_1s_deg", "state_change"}));
   long rev_count = 0;
   int solution = 1;
-  auto on_rev = [&](int k, const RevolutionOutputs& o) {
+  bool stopped = false;
+  auto on_rev = [&](int, const RevolutionOutputs& o) {
     ++rev_count;
-    const double v[8] = {double(rev_count), march.time(),    double(solution), o.CT_over_sigma,
-                         o.beta0 / kDeg,    o.beta1c / kDeg, o.beta1s / kDeg,  o.state_change};
-    revs.row(v, 0);
-    revs.flush();
-    if (show_progress)
-      std::fprintf(
-          stderr,
-          "\r%s: solution %d, revolution %d (%ld in all): CT/sigma %.6f, beta1c %.4f, beta1s %.4f deg  ",
-          spec.name.c_str(), solution, k, rev_count, o.CT_over_sigma, o.beta1c / kDeg, o.beta1s / kDeg);
+    revs.append({double(rev_count), march.time(), double(solution), o.CT_over_sigma, o.beta0 / kDeg,
+                 o.beta1c / kDeg, o.beta1s / kDeg, o.state_change});
+    if (observe) {
+      AnalysisProgress p;
+      p.kind = AnalysisProgress::Kind::Revolution;
+      p.step = march.step();
+      p.time_s = march.time();
+      p.revolution = static_cast<int>(rev_count);
+      p.solution = solution;
+      p.CT_over_sigma = o.CT_over_sigma;
+      p.beta1c_deg = o.beta1c / kDeg;
+      p.beta1s_deg = o.beta1s / kDeg;
+      p.result = &res;
+      if (!observe(p) && !stopped) {
+        stopped = true;
+        throw std::runtime_error("stopped by the observer after revolution " + std::to_string(rev_count));
+      }
+    }
   };
 
   PeriodicResult final_periodic;
   TrimResult trim_result;
   std::unique_ptr<RotorTrimPlant> plant;
-  std::unique_ptr<CsvWriter> trim_csv;
   TrimOptions topt;
   const std::size_t nt = spec.trim.targets.size();
   try {
@@ -332,7 +299,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
       Eigen::VectorXd c0;
       topt = trimOptions(ts, d0, c0);
       const bool swash = d0.mode == PitchLinkDrive::Mode::Swashplate;
-      trim_csv = std::make_unique<CsvWriter>(outdir + "/trim.csv", trimColumns(ts, swash));
+      ChannelTable& trim_table = res.channels.add(ChannelTable("trim", trimColumns(ts, swash)));
       plant = std::make_unique<RotorTrimPlant>(march, popt, ts, on_rev);
       trim_result = solveTrim(*plant, c0, topt, [&](const TrimIteration& it) {
         const PeriodicResult& p = plant->last();
@@ -345,13 +312,26 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
         for (std::size_t i = 0; i < nt; ++i) v.push_back(ts.target_values[i] * targetDisplay(ts.targets[i]));
         v.push_back(it.residual_norm);
         v.push_back(it.jacobian_rebuilt ? 1.0 : 0.0);
-        trim_csv->row(v.data(), 0);
-        trim_csv->flush();
+        trim_table.append(v.data());
         ++solution;
+        if (observe) {
+          AnalysisProgress pr;
+          pr.kind = AnalysisProgress::Kind::TrimIteration;
+          pr.step = march.step();
+          pr.time_s = march.time();
+          pr.revolution = static_cast<int>(rev_count);
+          pr.solution = solution;
+          pr.CT_over_sigma = p.last.CT_over_sigma;
+          pr.beta1c_deg = p.last.beta1c / kDeg;
+          pr.beta1s_deg = p.last.beta1s / kDeg;
+          pr.result = &res;
+          if (!observe(pr))
+            throw std::runtime_error("stopped by the observer after trim iteration " +
+                                     std::to_string(it.iteration));
+        }
       });
       // `solution` counts accepted points only; the finite-difference solutions share its number
       final_periodic = plant->last();
-      sum.trim_iterations = trim_result.iterations;
       if (!trim_result.converged) {
         failed = true;
         reason = trim_result.reason;
@@ -361,22 +341,17 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
     failed = true;
     reason = e.what();
   }
-  if (show_progress) std::fprintf(stderr, "\n");
 
-  // Output pass: re-march the final (or best) revolution from its start with every writer on.
+  // Output pass: re-march the final (or best) revolution from its start with every channel on.
   const bool have_revolution = final_periodic.revolutions > 0 && !final_periodic.step_failed;
   const int n_max = spec.output.harmonics > 0 ? spec.output.harmonics : std::max(10, 2 * nb);
   HarmonicCollector coll(n_max);
-  double link_mean = 0, link_half_pp = 0;
-  bool have_link = false;
+  PeriodicSummary ps;
   RevolutionOutputs check;
   if (have_revolution) {
     try {
-      Outputs out(outdir, spec.rotor.root == RotorSpec::Root::Articulated, spec.rotor.control.enabled,
-                  spec.rotor.clockwise, spec.output.stations_r_over_R, spec.rotor.radius_m);
-      std::unique_ptr<AeroOutputs> aout;
-      if (aero) aout = std::make_unique<AeroOutputs>(outdir);
-      writeHarmonicSinks(out, aout.get(), coll, nb, spec.rotor.radius_m);
+      ChannelSampler sampler(res.channels, su.layout(model, spec), aero);
+      sampler.setHarmonics(&coll, nb, model.rotor.radius_m);
       march.restore(final_periodic.start_of_last);
       const int every = std::max(1, spec.output.every);
       const long first = march.step();
@@ -384,30 +359,38 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
           check,
           [&](long n, double t, const Eigen::VectorXd& xs, const Eigen::VectorXd& xd) {
             const bool row = (n - first) % every == 0 || n - first == S;
-            out.setFileOutput(row);
-            out.write(sys, t, xs, xd);
-            if (aout) {
-              aout->setFileOutput(row);
-              aout->write(*aero, sys, t);
-            }
+            sampler.sample(sys, t, xs, xd, row);
             for (int m = 0; m < nb; ++m)
               coll.add("beta_deg", m + 1, sys.blade(m).bladeAzimuth(t),
                        bladeFlapping(sys.blade(m), sys.part(xs, m)) / kDeg);
             if (aero) coll.add("CT_over_sigma", 0, sys.blade(0).azimuth(t), aero->totals().CT_over_sigma);
           },
           true);
-      out.flush();
-      coll.write(outdir + "/harmonics.csv");
+      rs.output_rows = sampler.rows();
+      if (sampler.clipped())
+        res.warnings.emplace_back(
+            "a rotation within 1e-12 of 180 degrees: Rodrigues parameters clipped in the output");
+      for (const auto& r : coll.rows()) {
+        if (!std::isfinite(r.cos) || !std::isfinite(r.sin))
+          throw NonFiniteOutput("non-finite harmonic of " + r.quantity);
+        res.harmonics.push_back(HarmonicRecord{r.quantity, r.blade, r.n, r.cos, r.sin});
+      }
       if (const auto* lf = coll.samples("pitch_link.force_N", 1)) {
-        double lo = lf->front(), hi = lf->front(), s = 0;
+        double lo = lf->front(), hi = lf->front(), sm = 0;
         for (double v : *lf) {
           lo = std::min(lo, v);
           hi = std::max(hi, v);
-          s += v;
+          sm += v;
         }
-        link_mean = s / static_cast<double>(lf->size());
-        link_half_pp = 0.5 * (hi - lo);
-        have_link = true;
+        ps.pitch_link_mean_N = sm / static_cast<double>(lf->size());
+        ps.pitch_link_half_peak_to_peak_N = 0.5 * (hi - lo);
+        ps.have_pitch_link = true;
+      }
+      for (const char* q : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) {
+        const HarmonicCoefficients hc = coll.coefficients(std::string("hub_loads.") + q, 0);
+        if (nb <= n_max && !hc.cos.empty())
+          ps.hub_loads_n_per_rev.emplace_back(
+              q, std::hypot(hc.cos[static_cast<std::size_t>(nb)], hc.sin[static_cast<std::size_t>(nb)]));
       }
     } catch (const std::exception& e) {
       failed = true;
@@ -415,118 +398,82 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
     }
   }
   const MarchStatistics& st = march.statistics();
-  sum.ok = !failed;
-  sum.exit_code = failed ? 3 : 0;
-  sum.reason = reason;
-  sum.steps = st.steps;
-  sum.newton_iterations += st.newton_iterations;
-  sum.revolutions = st.revolutions;
-  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-
-  std::ofstream y(outdir + "/run.yaml");
-  writeRunStatus(y, failed, reason);
+  res.ok = !failed;
+  res.reason = reason;
   if (failed) {
-    y << "failure:\n";
     if (final_periodic.step_failed) {
       const Bdf2Result& f = march.failure();
-      y << "  step: " << f.failed_step << "\n  time_s: " << f.failed_time
-        << "\n  residual_norm: " << f.failed_residual
-        << "\n  residual_norm_definition: \"max |F_i| / scale_i (scaled inf-norm)\"\n";
+      res.failure = FailureLocation{f.failed_step, f.failed_time, f.failed_residual};
     }
-    y << "  results: \""
-      << (have_revolution ? "the output files hold the best revolution reached (see periodic/trim)"
-                          : "no revolution completed")
-      << "\"\n";
+    res.failure_results_note = have_revolution
+                                   ? "the output files hold the best revolution reached (see periodic/trim)"
+                                   : "no revolution completed";
   }
-  writeRunHeader(y, spec, sum.wall_time_s, sys, *lin, modified, "march; the steady start uses full Newton");
-  y << "  steady:\n    load_steps: " << steady.load_steps
-    << "\n    newton_iterations: " << steady.newton_iterations << "\n";
-  y << "  march:\n    revolutions: " << st.revolutions << "\n    steps: " << st.steps
-    << "\n    newton_iterations: " << st.newton_iterations << "\n    newton_iterations_mean_per_step: "
-    << (st.steps ? double(st.newton_iterations) / double(st.steps) : 0.0)
-    << "\n    newton_iterations_max_per_step: " << st.max_iterations_per_step
-    << "\n    factorizations: " << st.factorizations << "\n";
-  y << "  timings_s:\n    assembly: " << newton.timings().assembly_s
-    << "\n    factorization: " << newton.timings().factor_s << "\n    solve: " << newton.timings().solve_s
-    << "\n    airloads: " << st.airloads_s << "\n    inflow: " << st.inflow_s << "\n";
-  y << "periodic:\n";
-  y << "  converged: " << (final_periodic.converged ? "true" : "false") << "\n";
-  y << "  revolutions: " << final_periodic.revolutions << "  # of the final periodic solution\n";
-  y << "  steps_per_rev: " << S << "\n";
-  y << "  tolerances: {state: " << popt.tol_state << ", CT_over_sigma: " << popt.tol_CT_over_sigma
-    << ", beta_deg: " << popt.tol_beta_rad / kDeg << "}\n";
-  y << "  last_change: {state: " << final_periodic.change.state_change
-    << ", CT_over_sigma: " << final_periodic.change.CT_over_sigma
-    << ", beta_0_deg: " << final_periodic.change.beta0 / kDeg
-    << ", beta_1c_deg: " << final_periodic.change.beta1c / kDeg
-    << ", beta_1s_deg: " << final_periodic.change.beta1s / kDeg << "}\n";
+  rs.steps = st.steps;
+  rs.newton_iterations += st.newton_iterations;
+  rs.factorizations = st.factorizations;
+  rs.max_newton_iterations_per_step = st.max_iterations_per_step;
+  rs.revolutions = st.revolutions;
+  rs.airloads_s = st.airloads_s;
+  rs.inflow_s = st.inflow_s;
+  su.fillStatistics(rs, "march; the steady start uses full Newton");
+
+  ps.converged = final_periodic.converged;
+  ps.revolutions = final_periodic.revolutions;
+  ps.steps_per_rev = S;
+  ps.tol_state = popt.tol_state;
+  ps.tol_CT_over_sigma = popt.tol_CT_over_sigma;
+  ps.tol_beta_deg = popt.tol_beta_rad / kDeg;
+  ps.change_state = final_periodic.change.state_change;
+  ps.change_CT_over_sigma = final_periodic.change.CT_over_sigma;
+  ps.change_beta0_deg = final_periodic.change.beta0 / kDeg;
+  ps.change_beta1c_deg = final_periodic.change.beta1c / kDeg;
+  ps.change_beta1s_deg = final_periodic.change.beta1s / kDeg;
   const RevolutionOutputs& fo = final_periodic.last;
-  y << "  CT_over_sigma: " << fo.CT_over_sigma << "\n  beta_0_deg: " << fo.beta0 / kDeg
-    << "\n  beta_1c_deg: " << fo.beta1c / kDeg << "\n  beta_1s_deg: " << fo.beta1s / kDeg << "\n";
-  if (have_revolution)
-    y << "  output_pass_reproduces: "
-      << (check.CT_over_sigma == fo.CT_over_sigma && check.beta1c == fo.beta1c && check.beta1s == fo.beta1s
-              ? "true"
-              : "false")
-      << "  # the re-marched output revolution equals the one the figures come from, bit for bit\n";
-  if (have_link)
-    y << "  pitch_link_force_N: {blade: 1, mean: " << link_mean << ", half_peak_to_peak: " << link_half_pp
-      << "}\n";
-  if (have_revolution) {
-    y << "  hub_loads_fixed_frame_N_per_rev:  # amplitude of the N/rev harmonic, frame H\n";
-    for (const char* q : {"Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}) {
-      const HarmonicCoefficients h = coll.coefficients(std::string("hub_loads.") + q, 0);
-      if (nb <= n_max && !h.cos.empty())
-        y << "    " << q << ": "
-          << std::hypot(h.cos[static_cast<std::size_t>(nb)], h.sin[static_cast<std::size_t>(nb)]) << "\n";
-    }
-  }
+  ps.CT_over_sigma = fo.CT_over_sigma;
+  ps.beta0_deg = fo.beta0 / kDeg;
+  ps.beta1c_deg = fo.beta1c / kDeg;
+  ps.beta1s_deg = fo.beta1s / kDeg;
+  ps.have_output_revolution = have_revolution;
+  ps.output_pass_reproduces =
+      check.CT_over_sigma == fo.CT_over_sigma && check.beta1c == fo.beta1c && check.beta1s == fo.beta1s;
+  res.periodic = ps;
+
   if (trimming && plant) {
     const PitchLinkDrive& d = *sys.blade(0).pitchDrive();
     const Eigen::Vector3d cv = driveControls(d);
-    const bool swash = d.mode == PitchLinkDrive::Mode::Swashplate;
-    y << "trim:\n  converged: " << (trim_result.converged ? "true" : "false") << "\n";
-    y << "  iterations: " << trim_result.iterations << "\n  best_iteration: " << trim_result.best.iteration
-      << "\n  periodic_solutions: " << trim_result.periodic_solutions
-      << "\n  jacobian_builds: " << trim_result.jacobian_builds
-      << "\n  periodic_solutions_at_max_revolutions: " << plant->notPeriodic()
-      << "\n  revolutions: " << st.revolutions << "\n  residual_norm: " << trim_result.best.residual_norm
-      << "  # max |achieved - target| / tol\n";
-    y << "  controls:\n";
-    if (swash)
-      y << "    height_m: " << cv(0) << "\n    tilt_cos_deg: " << cv(1) / kDeg
-        << "\n    tilt_sin_deg: " << cv(2) / kDeg << "\n";
+    TrimSummary ts;
+    ts.swashplate_form = d.mode == PitchLinkDrive::Mode::Swashplate;
+    ts.converged = trim_result.converged;
+    ts.iterations = trim_result.iterations;
+    ts.best_iteration = trim_result.best.iteration;
+    ts.periodic_solutions = trim_result.periodic_solutions;
+    ts.jacobian_builds = trim_result.jacobian_builds;
+    ts.periodic_solutions_at_max_revolutions = plant->notPeriodic();
+    ts.revolutions = st.revolutions;
+    ts.residual_norm = trim_result.best.residual_norm;
+    if (ts.swashplate_form)
+      ts.controls = {{"height_m", cv(0)}, {"tilt_cos_deg", cv(1) / kDeg}, {"tilt_sin_deg", cv(2) / kDeg}};
     else
-      y << "    collective_deg: " << cv(0) / kDeg << "\n    cyclic_cos_deg: " << cv(1) / kDeg
-        << "\n    cyclic_sin_deg: " << cv(2) / kDeg << "\n";
-    y << "  targets:\n";
+      ts.controls = {{"collective_deg", cv(0) / kDeg},
+                     {"cyclic_cos_deg", cv(1) / kDeg},
+                     {"cyclic_sin_deg", cv(2) / kDeg}};
     for (std::size_t i = 0; i < nt; ++i) {
-      const double s = targetDisplay(spec.trim.targets[i]);
-      y << "    " << targetName(spec.trim.targets[i]) << ": {target: " << spec.trim.target_values[i] * s
-        << ", achieved: " << targetValue(spec.trim.targets[i], fo) * s
-        << ", tol: " << topt.tol(static_cast<Eigen::Index>(i)) * s << "}\n";
+      const double sc = targetDisplay(spec.trim.targets[i]);
+      ts.targets.push_back({targetName(spec.trim.targets[i]), spec.trim.target_values[i] * sc,
+                            targetValue(spec.trim.targets[i], fo) * sc,
+                            topt.tol(static_cast<Eigen::Index>(i)) * sc});
     }
-    if (trim_result.jacobian.size() > 0) {
-      y << "  jacobian:  # d(target)/d(control), SI (rad, m), rows as targets, columns as controls\n";
-      for (Eigen::Index i = 0; i < trim_result.jacobian.rows(); ++i) {
-        y << "    - [";
-        for (Eigen::Index j = 0; j < trim_result.jacobian.cols(); ++j)
-          y << (j ? ", " : "") << trim_result.jacobian(i, j);
-        y << "]\n";
-      }
+    for (Eigen::Index i = 0; i < trim_result.jacobian.rows(); ++i) {
+      std::vector<double> row;
+      for (Eigen::Index j = 0; j < trim_result.jacobian.cols(); ++j)
+        row.push_back(trim_result.jacobian(i, j));
+      ts.jacobian.push_back(row);
     }
+    res.trim = ts;
   }
-  writeConventions(y);
-  y << "  harmonics: \"x = x0 + sum(xnc cos n psi + xns sin n psi); blade quantities on the blade's own "
-       "azimuth "
-       "psi_m, rotor and hub quantities on the rotor azimuth; phase_deg = atan2(sin, cos)\"\n";
-  y << "  flapping: \"beta from the flap hinge angle (tip-equivalent atan2(z_tip, r_tip) without a flap "
-       "hinge), "
-       "averaged over the blades; beta1c > 0 tip-path plane tilted forward, beta1s > 0 toward psi = 270 "
-       "deg\"\n";
-  y << "input:\n";
-  writeResolvedCase(y, spec);
-  return sum;
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return res;
 }
 
 }  // namespace rotorsim::detail

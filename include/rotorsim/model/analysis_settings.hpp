@@ -1,0 +1,85 @@
+// What a user asks an analysis to do: the analysis type and its settings (Newton, integrator, modes,
+// periodic march, trim targets) and which outputs to produce. Plain values in SI.
+#pragma once
+#include <vector>
+
+namespace rotorsim {
+
+struct NewtonSettings {
+  double tol = 1.0e-10;  // on the scaled residual and update (inf-norm)
+  int max_iter = 25;
+};
+
+/// analysis.type: modes — eigen-analysis about the steady state, optionally over a list of spin rates.
+struct ModesSpec {
+  int count = 20;                         // modes written per spin rate
+  std::vector<double> omega_sweep_rad_s;  // fan plot spin rates; empty: only rotor.omega_rad_s
+};
+
+/// analysis.integrator: ida — SUNDIALS IDA settings.
+struct IdaSpec {
+  double rtol = 1e-6;
+  double atol = 1e-6;  // multiplied by each unknown's characteristic size
+  int max_order = 2;   // BDF orders > 2 are not A-stable: undamped stiff beam modes need ≤ 2
+  enum class Linear { Project, SundialsKlu };
+  Linear linear = Linear::Project;
+  bool calc_ic = false;  // IDACalcIC for inconsistent starts (initial_state: undeformed)
+};
+
+/// analysis.periodic — the periodic march (analysis.type periodic | trim): revolution-to-revolution changes
+/// below which the response counts as periodic. Under trim, unset output tolerances are a tenth of the trim
+/// tolerances.
+struct PeriodicSpec {
+  double tol_state = 1.0e-4;  // ‖(X_k − X_{k−1})/scale‖_∞ at ψ = 0
+  double tol_CT_over_sigma = 1.0e-6;
+  double tol_beta_rad = 1.0e-3 * 3.14159265358979323846 / 180.0;
+  bool tol_CT_over_sigma_given = false, tol_beta_given = false;
+  int min_revolutions = 2;
+  int max_revolutions = 60;  // per periodic solution
+};
+
+/// Top-level `trim` (analysis.type: trim): wind-tunnel trim of the controls to targets.
+struct TrimSpec {
+  enum class Target { CT_over_sigma, Beta1c, Beta1s };
+  enum class Control { Collective, CyclicCos, CyclicSin, Height, TiltCos, TiltSin };
+  std::vector<Target> targets;
+  std::vector<double> target_values;  // SI (β in rad)
+  std::vector<Control> controls;      // as many as targets
+  double tol_CT_over_sigma = 1.0e-5;
+  double tol_beta_rad = 0.005 * 3.14159265358979323846 / 180.0;
+  int max_iter = 20;
+  double max_step_rad = 2.0 * 3.14159265358979323846 / 180.0;      // per iteration, per control
+  double perturbation_rad = 0.1 * 3.14159265358979323846 / 180.0;  // finite-difference step
+};
+
+struct AnalysisSpec {
+  enum class Type { Static, Transient, Modes, Periodic, Trim };
+  enum class Integrator { Bdf2, Ida };
+  enum class InitialState { Steady, Undeformed };
+  enum class LinearSolver { Umfpack, Klu };
+  enum class JacobianUpdate { Full, Modified };
+  Type type = Type::Static;
+  Integrator integrator = Integrator::Bdf2;
+  double dt_s = 1.0e-3;
+  double t_end_s = 1.0;
+  NewtonSettings newton;
+  InitialState initial_state = InitialState::Steady;
+  int output_every = 1;
+  LinearSolver linear_solver = LinearSolver::Klu;
+  JacobianUpdate jacobian_update = JacobianUpdate::Modified;  // fastest robust choice (bench/)
+  // Static continuation (automatic load stepping).
+  double continuation_min_fraction = 1.0e-6;
+  int continuation_max_steps = 2000;
+  ModesSpec modes;
+  IdaSpec ida;
+  int steps_per_rev = 0;  // periodic | trim: steps per revolution (from steps_per_rev or dt_s)
+  PeriodicSpec periodic;
+};
+
+struct OutputSpec {
+  int every = 1;
+  int harmonics = -1;                     // highest harmonic in harmonics.csv; < 0: max(10, 2 N_blades)
+  std::vector<double> stations_r_over_R;  // stations.csv: states interpolated at these r/R
+};
+
+}  // namespace rotorsim

@@ -1,0 +1,308 @@
+#include "rotorsim/io/output_folder.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+#include "rotorsim/io/resolved_case_writer.hpp"
+
+namespace rotorsim {
+
+namespace {
+
+std::runtime_error writeError(const std::string& path) {
+  return std::runtime_error("cannot write " + path + ": " + std::strerror(errno ? errno : EIO));
+}
+
+std::string yamlString(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    o += ch;
+  }
+  return o + "\"";
+}
+
+void writeConventions(std::ostream& y) {
+  y << "conventions:\n"
+    << "  units: SI\n"
+    << "  frame_a: \"hub rotating frame: a1 radial along the undeformed blade, a3 up the shaft, a2 = a3 x a1 "
+       "(direction of rotation)\"\n"
+    << "  rotations: \"rot1..rot3 are Rodrigues parameters 2 tan(phi/2) e of the section rotation relative "
+       "to its undeformed orientation, components in frame a\"\n"
+    << "  span_loads: \"span.csv F, M are element-centre internal loads in the deformed section frame B\"\n"
+    << "  root_loads: \"internal force and moment at the root (load the blade transmits to the hub), frame "
+       "a, tension positive\"\n"
+    << "  flap_lag: \"flap_m = u3, lag_m = -u2 (positive aft)\"\n";
+}
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------- table files --
+
+TableFile::TableFile(const std::string& path, const ChannelTable& table) : path_(path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(path, ec)) fs::remove(path, ec);  // never write through a link out of the folder
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
+  const auto& cols = table.columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) std::fprintf(f_, "%s%s", i ? "," : "", cols[i].c_str());
+  std::fputc('\n', f_);
+  check();
+}
+
+TableFile::~TableFile() {
+  if (f_) std::fclose(f_);
+}
+
+void TableFile::check() {
+  if (std::ferror(f_)) throw writeError(path_);
+}
+
+void TableFile::sync(const ChannelTable& t) {
+  const std::size_t n = t.columnCount(), rows = t.rows();
+  const int digits = t.digits();
+  for (; written_ < rows; ++written_) {
+    const auto v = t.row(written_);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i) std::fputc(',', f_);
+      if (t.isInteger(i))
+        std::fprintf(f_, "%lld", static_cast<long long>(std::llround(v[i])));
+      else
+        std::fprintf(f_, "%.*g", digits, v[i] == 0.0 ? 0.0 : v[i]);  // no "-0"
+    }
+    std::fputc('\n', f_);
+  }
+  if (std::fflush(f_) != 0) throw writeError(path_);
+  check();
+}
+
+void TableFile::close() {
+  if (!f_) return;
+  const bool bad = std::ferror(f_) != 0;
+  const int rc = std::fclose(f_);
+  f_ = nullptr;
+  if (bad || rc != 0) throw writeError(path_);
+}
+
+// ------------------------------------------------------------------------------------- the output folder --
+
+OutputFolder::OutputFolder(std::string dir) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(dir_);
+}
+
+void OutputFolder::sync(const AnalysisResult& result) {
+  for (const ChannelTable& t : result.channels.tables()) {
+    auto it = files_.find(t.name());
+    if (it == files_.end())
+      it = files_.emplace(t.name(), std::make_unique<TableFile>(dir_ + "/" + t.name() + ".csv", t)).first;
+    it->second->sync(t);
+  }
+}
+
+void OutputFolder::finish(const CaseSpec& spec, const AnalysisResult& result) {
+  sync(result);
+  for (auto& [name, f] : files_) f->close();
+  if (!result.airfoil_tables.empty()) {
+    std::ofstream af(dir_ + "/airfoil_used.csv");
+    af << result.airfoil_tables;
+    if (!af.flush()) throw writeError(dir_ + "/airfoil_used.csv");
+  }
+  if (result.analysis == "modes")
+    writeModesCsv(dir_, result, spec.rotor.omega_rad_s, !spec.analysis.modes.omega_sweep_rad_s.empty());
+  if (result.periodic && result.periodic->have_output_revolution)
+    writeHarmonicsCsv(dir_ + "/harmonics.csv", result);
+  std::ofstream y(dir_ + "/run.yaml");
+  writeRunYaml(y, spec, result);
+  if (!y.flush()) throw writeError(dir_ + "/run.yaml");
+}
+
+void writeHarmonicsCsv(const std::string& path, const AnalysisResult& result) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
+  std::fputs("quantity,blade,n,cos,sin,amplitude,phase_deg\n", f);
+  for (const HarmonicRecord& r : result.harmonics) {
+    const double amp = r.amplitude(), phase = r.phaseDeg();
+    std::fprintf(f, "%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
+                 r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
+  }
+  const bool bad = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || bad) throw writeError(path);
+}
+
+void writeModesCsv(const std::string& dir, const AnalysisResult& result, double /*nominal_omega_rad_s*/,
+                   bool fan_plot) {
+  const char* header =
+      "mode,frequency_hz,frequency_per_rev,damping_ratio,kind,natural_frequency_hz,real_1_s,imag_rad_s\n";
+  auto row = [](std::FILE* f, const ModeRecord& m) {
+    std::fprintf(f, "%d,%.12g,%.12g,%.6g,%s,%.12g,%.12g,%.12g\n", m.mode, m.frequency_hz, m.frequency_per_rev,
+                 m.damping_ratio, m.kind.c_str(), m.natural_frequency_hz, m.eigenvalue.real(),
+                 m.eigenvalue.imag());
+  };
+  auto close = [](std::FILE* f, const std::string& path) {
+    const bool bad = std::ferror(f) != 0;
+    if (std::fclose(f) != 0 || bad) throw writeError(path);
+  };
+  const std::string mp = dir + "/modes.csv";
+  std::FILE* f = std::fopen(mp.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + mp);
+  std::fputs(header, f);
+  for (const ModeRecord& m : result.modes)
+    if (!m.fan_plot) row(f, m);
+  close(f, mp);
+  if (!fan_plot) return;
+  const std::string fp = dir + "/fan_plot.csv";
+  f = std::fopen(fp.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + fp);
+  std::fprintf(f, "omega_rad_s,omega_rpm,%s", header);
+  for (const ModeRecord& m : result.modes)
+    if (m.fan_plot) {
+      std::fprintf(f, "%.12g,%.12g,", m.omega_rad_s, m.omega_rad_s * 30.0 / M_PI);
+      row(f, m);
+    }
+  close(f, fp);
+}
+
+// ---------------------------------------------------------------------------------------------- run.yaml --
+
+void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r) {
+  const RunStatistics& st = r.statistics;
+  if (r.analysis == "modes") {
+    y << "status: " << (r.ok ? "complete" : "failed") << "\n";
+    y << "reason: " << yamlString(r.reason) << "\n";
+    y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
+    y << "case_file: " << yamlString(spec.file) << "\n";
+    y << "wall_time_s: " << r.wall_time_s << "\n";
+    y << "modal_method: " << yamlString(r.method_note) << "\n";
+    y << "input:\n";
+    writeResolvedCase(y, spec);
+    return;
+  }
+  const bool periodic = r.periodic.has_value();
+  y << std::setprecision(12);
+  y << "status: " << (r.ok ? "complete" : "failed") << "\n";
+  y << "reason: " << yamlString(r.reason) << "\n";
+  if (!r.ok) {
+    y << "failure:\n";
+    if (r.failure || !periodic) {
+      const FailureLocation f = r.failure.value_or(FailureLocation{});
+      y << "  step: " << f.step << "\n  time_s: " << f.time_s << "\n  residual_norm: " << f.residual_norm
+        << "\n  residual_norm_definition: \"max |F_i| / scale_i (scaled inf-norm)\"\n";
+    }
+    y << "  results: " << yamlString(r.failure_results_note) << "\n";
+  }
+  y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
+  y << "case_file: " << yamlString(spec.file) << "\n";
+  y << "wall_time_s: " << r.wall_time_s << "\n";
+  y << "statistics:\n";
+  y << "  unknowns: " << st.unknowns << "\n";
+  y << "  jacobian_nonzeros: " << st.jacobian_nonzeros << "\n";
+  y << "  linear_solver: " << st.linear_solver << "\n";
+  y << "  jacobian_update: " << (st.modified_newton ? "modified" : "full") << "  # "
+    << st.jacobian_update_note << "\n";
+  if (!periodic) {
+    y << "  steady:\n    load_steps: " << st.steady_load_steps
+      << "\n    rejected_steps: " << st.steady_rejected_steps
+      << "\n    newton_iterations: " << st.steady_newton_iterations << "\n";
+    const long tr_newton = st.newton_iterations - st.steady_newton_iterations;
+    y << "  transient:\n    steps: " << (st.ida ? 0 : st.steps)
+      << "\n    newton_iterations: " << (st.ida ? 0 : tr_newton)
+      << "\n    newton_iterations_max_per_step: " << st.max_newton_iterations_per_step
+      << "\n    newton_iterations_mean_per_step: "
+      << (!st.ida && st.steps ? double(tr_newton) / double(st.steps) : 0.0)
+      << "\n    factorizations: " << st.factorizations << "\n";
+    if (st.ida) {
+      y << "  ida:\n    steps: " << st.steps << "\n    residual_evaluations: " << st.ida_residual_evaluations
+        << "\n    jacobian_evaluations: " << st.ida_jacobian_evaluations
+        << "\n    linear_setups: " << st.ida_linear_setups
+        << "\n    error_test_failures: " << st.ida_error_test_failures
+        << "\n    nonlinear_iterations: " << st.ida_nonlinear_iterations
+        << "\n    nonlinear_failures: " << st.ida_nonlinear_failures
+        << "\n    last_order: " << st.ida_last_order << "\n    last_step_s: " << st.ida_last_step_s << "\n";
+    }
+    y << "  output_rows: " << st.output_rows << "\n";
+    y << "  timings_s:\n    assembly: " << st.assembly_s << "\n    factorization: " << st.factorization_s
+      << "\n    solve: " << st.solve_s << "\n";
+    if (st.airloads_s > 0 || st.inflow_s > 0)
+      y << "    airloads: " << st.airloads_s << "\n    inflow: " << st.inflow_s << "\n";
+  } else {
+    const long m_newton = st.newton_iterations - st.steady_newton_iterations;
+    y << "  steady:\n    load_steps: " << st.steady_load_steps
+      << "\n    newton_iterations: " << st.steady_newton_iterations << "\n";
+    y << "  march:\n    revolutions: " << st.revolutions << "\n    steps: " << st.steps
+      << "\n    newton_iterations: " << m_newton
+      << "\n    newton_iterations_mean_per_step: " << (st.steps ? double(m_newton) / double(st.steps) : 0.0)
+      << "\n    newton_iterations_max_per_step: " << st.max_newton_iterations_per_step
+      << "\n    factorizations: " << st.factorizations << "\n";
+    y << "  timings_s:\n    assembly: " << st.assembly_s << "\n    factorization: " << st.factorization_s
+      << "\n    solve: " << st.solve_s << "\n    airloads: " << st.airloads_s
+      << "\n    inflow: " << st.inflow_s << "\n";
+    const PeriodicSummary& p = *r.periodic;
+    y << "periodic:\n";
+    y << "  converged: " << (p.converged ? "true" : "false") << "\n";
+    y << "  revolutions: " << p.revolutions << "  # of the final periodic solution\n";
+    y << "  steps_per_rev: " << p.steps_per_rev << "\n";
+    y << "  tolerances: {state: " << p.tol_state << ", CT_over_sigma: " << p.tol_CT_over_sigma
+      << ", beta_deg: " << p.tol_beta_deg << "}\n";
+    y << "  last_change: {state: " << p.change_state << ", CT_over_sigma: " << p.change_CT_over_sigma
+      << ", beta_0_deg: " << p.change_beta0_deg << ", beta_1c_deg: " << p.change_beta1c_deg
+      << ", beta_1s_deg: " << p.change_beta1s_deg << "}\n";
+    y << "  CT_over_sigma: " << p.CT_over_sigma << "\n  beta_0_deg: " << p.beta0_deg
+      << "\n  beta_1c_deg: " << p.beta1c_deg << "\n  beta_1s_deg: " << p.beta1s_deg << "\n";
+    if (p.have_output_revolution)
+      y << "  output_pass_reproduces: " << (p.output_pass_reproduces ? "true" : "false")
+        << "  # the re-marched output revolution equals the one the figures come from, bit for bit\n";
+    if (p.have_pitch_link)
+      y << "  pitch_link_force_N: {blade: 1, mean: " << p.pitch_link_mean_N
+        << ", half_peak_to_peak: " << p.pitch_link_half_peak_to_peak_N << "}\n";
+    if (p.have_output_revolution) {
+      y << "  hub_loads_fixed_frame_N_per_rev:  # amplitude of the N/rev harmonic, frame H\n";
+      for (const auto& [q, a] : p.hub_loads_n_per_rev) y << "    " << q << ": " << a << "\n";
+    }
+    if (r.trim) {
+      const TrimSummary& t = *r.trim;
+      y << "trim:\n  converged: " << (t.converged ? "true" : "false") << "\n";
+      y << "  iterations: " << t.iterations << "\n  best_iteration: " << t.best_iteration
+        << "\n  periodic_solutions: " << t.periodic_solutions << "\n  jacobian_builds: " << t.jacobian_builds
+        << "\n  periodic_solutions_at_max_revolutions: " << t.periodic_solutions_at_max_revolutions
+        << "\n  revolutions: " << t.revolutions << "\n  residual_norm: " << t.residual_norm
+        << "  # max |achieved - target| / tol\n";
+      y << "  controls:\n";
+      for (const auto& [name, v] : t.controls) y << "    " << name << ": " << v << "\n";
+      y << "  targets:\n";
+      for (const auto& g : t.targets)
+        y << "    " << g.name << ": {target: " << g.target << ", achieved: " << g.achieved
+          << ", tol: " << g.tol << "}\n";
+      if (!t.jacobian.empty()) {
+        y << "  jacobian:  # d(target)/d(control), SI (rad, m), rows as targets, columns as controls\n";
+        for (const auto& row : t.jacobian) {
+          y << "    - [";
+          for (std::size_t j = 0; j < row.size(); ++j) y << (j ? ", " : "") << row[j];
+          y << "]\n";
+        }
+      }
+    }
+  }
+  if (!r.warnings.empty()) {
+    y << "warnings:\n";
+    for (const auto& w : r.warnings) y << "  - " << yamlString(w) << "\n";
+  }
+  writeConventions(y);
+  if (periodic) {
+    y << "  harmonics: \"x = x0 + sum(xnc cos n psi + xns sin n psi); blade quantities on the blade's own "
+         "azimuth psi_m, rotor and hub quantities on the rotor azimuth; phase_deg = atan2(sin, cos)\"\n";
+    y << "  flapping: \"beta from the flap hinge angle (tip-equivalent atan2(z_tip, r_tip) without a flap "
+         "hinge), averaged over the blades; beta1c > 0 tip-path plane tilted forward, beta1s > 0 toward psi "
+         "= "
+         "270 deg\"\n";
+  }
+  y << "input:\n";
+  writeResolvedCase(y, spec);
+}
+
+}  // namespace rotorsim

@@ -1,0 +1,98 @@
+// Internal: what every analysis of RotorAnalysis sets up the same way — the rotor system at its spin rate,
+// the linear solver and Newton, the aerodynamics, the steady start — and the statistics it reports.
+#pragma once
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "channel_sampler.hpp"
+#include "rotorsim/assembly/multi_blade_system.hpp"
+#include "rotorsim/coupling/rotor_aerodynamics.hpp"
+#include "rotorsim/simulation/analysis_result.hpp"
+#include "rotorsim/simulation/rotor_analysis.hpp"
+#include "rotorsim/simulation/rotor_builder.hpp"
+#include "rotorsim/simulation/rotor_model.hpp"
+#include "rotorsim/solve/newton.hpp"
+#include "rotorsim/solve/sparse_linear_solver.hpp"
+#include "rotorsim/solve/steady_solver.hpp"
+
+namespace rotorsim::detail {
+
+inline std::unique_ptr<SparseLinearSolver> makeSolver(AnalysisSpec::LinearSolver s) {
+  return s == AnalysisSpec::LinearSolver::Umfpack ? makeUmfpackSolver() : makeKluSolver();
+}
+
+/// The rotor of an analysis: system, linear solver, Newton (full Newton: the steady start's continuation
+/// decides its steps by quadratic convergence; marches switch to the settings' update), aerodynamics.
+struct AnalysisSetup {
+  std::unique_ptr<MultiBladeSystem> rotor;
+  std::unique_ptr<SparseLinearSolver> lin;
+  std::unique_ptr<NewtonSolver> newton;
+  std::unique_ptr<RotorAerodynamics> aero;
+  bool modified = false;
+
+  AnalysisSetup(const RotorModel& model, const AnalysisSettings& s, double omega) {
+    rotor = makeRotor(model, omega);
+    lin = makeSolver(s.analysis.linear_solver);
+    NewtonOptions no;
+    no.tol = s.analysis.newton.tol;
+    no.max_iter = s.analysis.newton.max_iter;
+    no.modified = false;
+    newton = std::make_unique<NewtonSolver>(*rotor, *lin, no);
+    modified = s.analysis.jacobian_update == AnalysisSpec::JacobianUpdate::Modified;
+  }
+  void withAerodynamics(const RotorModel& model, AnalysisResult& res) {
+    if (!model.rotor.aero.enabled) return;
+    aero = std::make_unique<RotorAerodynamics>(model.rotor, model.flight, *rotor);
+    std::ostringstream af;  // the table actually used (CONVENTIONS.md)
+    aero->writeAirfoils(af);
+    res.airfoil_tables = af.str();
+  }
+  ChannelSampler::Layout layout(const RotorModel& model, const AnalysisSettings& s) const {
+    ChannelSampler::Layout l;
+    l.articulated = model.rotor.root == RotorSpec::Root::Articulated;
+    l.control = model.rotor.control.enabled;
+    l.clockwise = model.rotor.clockwise;
+    l.stations_r_over_R = s.output.stations_r_over_R;
+    l.radius = model.rotor.radius_m;
+    return l;
+  }
+  /// Size, linear solver, Jacobian update and Newton's timings into the result's statistics.
+  void fillStatistics(RunStatistics& st, const char* update_note) const {
+    st.unknowns = rotor->size();
+    st.jacobian_nonzeros = rotor->jacobian().nonZeros();
+    st.linear_solver = lin->name();
+    st.modified_newton = modified;
+    st.jacobian_update_note = update_note;
+    st.assembly_s = newton->timings().assembly_s;
+    st.factorization_s = newton->timings().factor_s;
+    st.solve_s = newton->timings().solve_s;
+  }
+};
+
+/// The steady start of a run: frame a at t = 0 from the undeformed state with its centrifugal tension,
+/// coupled with the airloads (and a consistent inflow) when there are any. `reason` keeps the text that the
+/// result's reason points into.
+inline SteadyResult steadyStart(const AnalysisSpec& an, MultiBladeSystem& sys, RotorAerodynamics* aero,
+                                NewtonSolver& newton, Eigen::VectorXd& x, std::string& reason) {
+  x = sys.undeformedState(0.0, true);
+  SteadyOptions so;
+  so.min_fraction = an.continuation_min_fraction;
+  so.max_steps = an.continuation_max_steps;
+  if (!aero) return solveSteady(sys, newton, 0.0, x, so);
+  const CoupledSteadyResult cs = solveCoupledSteady(sys, *aero, newton, x, so);
+  SteadyResult st;
+  st.converged = cs.converged;
+  st.newton_iterations = cs.newton_iterations;
+  st.load_steps = cs.coupling_iterations;
+  st.residual = cs.thrust_change;
+  reason = cs.reason;
+  st.reason = reason.c_str();
+  return st;
+}
+
+/// Periodic and trim analyses (src/simulation/periodic_analysis.cpp).
+AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings& s, bool trimming,
+                                const AnalysisObserver& observe);
+
+}  // namespace rotorsim::detail

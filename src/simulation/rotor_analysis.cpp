@@ -1,0 +1,404 @@
+// RotorAnalysis: static, transient (the coupled march of trim/rotor_march.hpp, or IDA) and modal analyses;
+// periodic and trim are in periodic_analysis.cpp. Results in memory only.
+#include "rotorsim/simulation/rotor_analysis.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis_setup.hpp"
+#include "channel_sampler.hpp"
+#include "rotorsim/assembly/beam_mode_kind.hpp"
+#include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/solve/modal_analysis.hpp"
+#include "rotorsim/time/ida_integrator.hpp"
+#include "rotorsim/trim/rotor_march.hpp"
+
+namespace rotorsim {
+
+using namespace detail;
+
+// ------------------------------------------------------------------------------------------ the model --
+
+RotorModel RotorModel::fromCase(const CaseSpec& spec) {
+  RotorModel m;
+  m.name = spec.name;
+  m.rotor = spec.rotor;
+  m.flight = spec.flight;
+  m.point_loads = spec.point_loads;
+  m.distributed_loads = spec.distributed_loads;
+  return m;
+}
+
+void RotorModel::resolve() {
+  auto bad = [](const std::string& field, const std::string& expected) {
+    throw std::invalid_argument("RotorModel: " + field + ": out of range (expected " + expected + ")");
+  };
+  BladeSpec& b = rotor.blade;
+  if (rotor.blades < 1) bad("rotor.blades", "an integer >= 1");
+  if (b.elements < 1) bad("rotor.blade.elements", "an integer >= 1");
+  if (b.root_radius_m < 0) bad("rotor.blade.root_radius_m", ">= 0 m");
+  if (rotor.radius_m > 0 && !(b.length_m > 0)) b.length_m = rotor.radius_m - b.root_radius_m;
+  if (!(b.length_m > 0)) bad("rotor.blade.length_m", "> 0 m, or rotor.radius_m > root_radius_m");
+  const double tip = b.root_radius_m + b.length_m;
+  if (rotor.radius_m > 0 && std::abs(rotor.radius_m - tip) > 1e-9 * tip)
+    bad("rotor.radius_m", "root_radius_m + length_m = " + std::to_string(tip) + " m");
+  rotor.radius_m = tip;
+  if (b.sections.empty()) bad("rotor.blade.sections", "at least one station");
+  const double tol = 1e-9 * std::max(1.0, tip);
+  for (std::size_t i = 0; i < b.sections.size(); ++i) {
+    const double r = b.sections[i].r_m;
+    if (r < b.root_radius_m - tol || r > tip + tol)
+      bad("rotor.blade.sections[" + std::to_string(i) + "].r_m", "on the blade, in [root, tip]");
+    if (i > 0 && !(r > b.sections[i - 1].r_m))
+      bad("rotor.blade.sections[" + std::to_string(i) + "].r_m", "stations in increasing r_m");
+  }
+  if (rotor.root == RotorSpec::Root::Articulated && rotor.hinges.empty())
+    bad("rotor.hinges", "at least one hinge for an articulated root");
+  if (rotor.aero.enabled && rotor.aero.chord_m.empty()) bad("rotor.aero.chord_m", "a chord > 0 m");
+}
+
+AnalysisSettings AnalysisSettings::fromCase(const CaseSpec& spec) {
+  AnalysisSettings s;
+  s.analysis = spec.analysis;
+  s.trim = spec.trim;
+  s.output = spec.output;
+  return s;
+}
+
+void AnalysisSettings::resolve(const RotorModel& model) {
+  const double omega = model.rotor.omega_rad_s;
+  if (analysis.type != AnalysisSpec::Type::Periodic && analysis.type != AnalysisSpec::Type::Trim) return;
+  if (!(omega > 0))
+    throw std::invalid_argument("AnalysisSettings: periodic and trim need rotor.omega_rad_s > 0");
+  const double period = 2.0 * std::numbers::pi / omega;
+  if (analysis.steps_per_rev <= 0)
+    analysis.steps_per_rev = static_cast<int>(std::llround(period / analysis.dt_s));
+  if (analysis.steps_per_rev < 8)
+    throw std::invalid_argument(
+        "AnalysisSettings: analysis.steps_per_rev: expected at least 8 steps per revolution");
+  analysis.dt_s = period / analysis.steps_per_rev;
+  output.every = std::max(1, output.every);
+  analysis.output_every = output.every;
+}
+
+// --------------------------------------------------------------------------------------- the analyses --
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+const char* typeName(AnalysisSpec::Type t) {
+  switch (t) {
+    case AnalysisSpec::Type::Static: return "static";
+    case AnalysisSpec::Type::Transient: return "transient";
+    case AnalysisSpec::Type::Modes: return "modes";
+    case AnalysisSpec::Type::Periodic: return "periodic";
+    case AnalysisSpec::Type::Trim: return "trim";
+  }
+  return "";
+}
+
+void fail(AnalysisResult& res, std::string reason, std::optional<FailureLocation> where = std::nullopt) {
+  res.ok = false;
+  res.reason = std::move(reason);
+  res.failure = where;
+  if (res.failure_results_note.empty())
+    res.failure_results_note = "rows written before the failure are complete and valid";
+}
+
+/// Static or transient: the steady start, then (transient) the march to t_end with BDF2 through the
+/// coupled rotor march, or with IDA (structure only).
+AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings& s, bool transient,
+                                 double t_end, const AnalysisObserver& observe) {
+  const auto t_start = Clock::now();
+  const AnalysisSpec& an = s.analysis;
+  AnalysisResult res;
+  res.analysis = transient ? "transient" : "static";
+  res.ok = true;
+  AnalysisSetup su(model, s, model.rotor.omega_rad_s);
+  MultiBladeSystem& sys = *su.rotor;
+  su.withAerodynamics(model, res);
+  RotorAerodynamics* aero = su.aero.get();
+  ChannelSampler sampler(res.channels, su.layout(model, s), aero);
+  RunStatistics& st = res.statistics;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
+  const int every = std::max(1, s.output.every);
+  const bool use_ida = transient && an.integrator == AnalysisSpec::Integrator::Ida;
+
+  std::string coupled_reason;
+  Eigen::VectorXd x = sys.undeformedState(0.0, false);
+  RotorMarch march(sys, *su.newton, aero, 0, an.dt_s, su.modified);
+  try {
+    if (!transient || an.initial_state == AnalysisSpec::InitialState::Steady) {
+      const SteadyResult steady = steadyStart(an, sys, aero, *su.newton, x, coupled_reason);
+      st.steady_load_steps = steady.load_steps;
+      st.steady_rejected_steps = steady.rejected_steps;
+      st.steady_newton_iterations = steady.newton_iterations;
+      st.newton_iterations += steady.newton_iterations;
+      if (!steady.converged)
+        fail(res,
+             std::string("steady solve failed at load fraction ") + std::to_string(steady.lambda) + ": " +
+                 steady.reason,
+             FailureLocation{0, 0.0, steady.residual});
+    }
+    if (res.ok) {
+      if (aero) aero->computeLoads(0.0, x, true);
+      sampler.sample(sys, 0.0, x, zero);
+    }
+    const long nsteps = static_cast<long>(std::llround(t_end / an.dt_s));
+    auto progress = [&](long n, double t, const Eigen::VectorXd& xs, const Eigen::VectorXd& xd) {
+      if (!observe) return true;
+      AnalysisProgress p;
+      p.kind = AnalysisProgress::Kind::Step;
+      p.step = n;
+      p.time_s = t;
+      p.fraction = nsteps > 0 ? double(n) / double(nsteps) : 1.0;
+      p.x = &xs;
+      p.xdot = &xd;
+      p.result = &res;
+      return observe(p);
+    };
+    if (res.ok && use_ida) {
+      if (aero)
+        throw std::runtime_error(
+            "the IDA integrator does not take the loosely coupled airloads yet: use bdf2");
+      IdaOptions io;
+      io.rtol = an.ida.rtol;
+      io.atol = an.ida.atol;
+      io.max_order = an.ida.max_order;
+      io.t_end = t_end;
+      io.output_dt = an.dt_s * every;
+      io.calc_ic = an.ida.calc_ic;
+      io.error_mask = sys.errorControlMask();
+      io.linear = an.ida.linear == IdaSpec::Linear::Project ? IdaOptions::Linear::Project
+                                                            : IdaOptions::Linear::SundialsKlu;
+      const IdaResult ida =
+          integrateIda(sys, *su.lin, x, io, [&](long n, double t, const Eigen::VectorXd& xs) {
+            sampler.sample(sys, t, xs, zero);
+            return progress(n, t, xs, zero);
+          });
+      st.ida = true;
+      st.steps = ida.stats.steps;
+      st.ida_residual_evaluations = ida.stats.residual_evals;
+      st.ida_jacobian_evaluations = ida.stats.jacobian_evals;
+      st.ida_linear_setups = ida.stats.linear_setups;
+      st.ida_error_test_failures = ida.stats.error_test_failures;
+      st.ida_nonlinear_iterations = ida.stats.nonlinear_iterations;
+      st.ida_nonlinear_failures = ida.stats.nonlinear_failures;
+      st.ida_last_order = ida.stats.last_order;
+      st.ida_last_step_s = ida.stats.last_step;
+      if (!ida.completed)
+        fail(res, ida.reason, FailureLocation{ida.stats.steps, ida.t_reached, ida.residual_at_failure});
+    } else if (res.ok && transient) {
+      march.start(x);
+      bool stopped = false;
+      const bool done = march.advance(
+          nsteps,
+          [&](long n, double t, const Eigen::VectorXd& xs, const Eigen::VectorXd& xd) {
+            if (n % every == 0 || n == nsteps) sampler.sample(sys, t, xs, xd);
+            if (!progress(n, t, xs, xd)) {
+              stopped = true;
+              march.requestStop();
+            }
+          },
+          every);
+      const MarchStatistics& ms = march.statistics();
+      st.steps = ms.steps;
+      st.newton_iterations += ms.newton_iterations;
+      st.factorizations = ms.factorizations;
+      st.max_newton_iterations_per_step = ms.max_iterations_per_step;
+      st.airloads_s = ms.airloads_s;
+      st.inflow_s = ms.inflow_s;
+      if (stopped) {
+        fail(res, "stopped by the observer at step " + std::to_string(march.step()));
+      } else if (!done) {
+        const Bdf2Result& f = march.failure();
+        fail(res,
+             "Newton failed at step " + std::to_string(f.failed_step) +
+                 ", t = " + std::to_string(f.failed_time) + " s: " + f.reason,
+             FailureLocation{f.failed_step, f.failed_time, f.failed_residual});
+      }
+    }
+  } catch (const NonFiniteOutput& e) {
+    fail(res, e.what());
+  }
+  su.fillStatistics(st, "transient; the steady solve uses full Newton");
+  st.output_rows = sampler.rows();
+  if (sampler.clipped())
+    res.warnings.emplace_back(
+        "a rotation within 1e-12 of 180 degrees: Rodrigues parameters clipped in the output");
+  res.wall_time_s = since(t_start);
+  return res;
+}
+
+struct ModalRun {
+  bool ok = false;
+  std::string reason;
+  Eigen::VectorXd x;
+  std::vector<Mode> modes;
+  std::vector<const char*> kinds;
+};
+
+/// Modes about the steady state of one blade at spin rate omega: with a fixed hub and a prescribed
+/// swashplate the blades decouple, so blade 1 carries every mode.
+ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double omega) {
+  ModalRun mr;
+  RotorModel one = model;
+  one.rotor.blades = 1;
+  one.rotor.omega_time_function = TimeFunction{};
+  const auto rotor = makeRotor(one, omega);
+  BeamSystem& sys = rotor->blade(0);
+  auto lin = makeSolver(s.analysis.linear_solver);
+  NewtonOptions no;
+  no.tol = s.analysis.newton.tol;
+  no.max_iter = s.analysis.newton.max_iter;
+  NewtonSolver newton(sys, *lin, no);
+  mr.x = sys.undeformedState(0.0, true);
+  SteadyOptions so;
+  so.min_fraction = s.analysis.continuation_min_fraction;
+  so.max_steps = s.analysis.continuation_max_steps;
+  const SteadyResult st = solveSteady(sys, newton, 0.0, mr.x, so);
+  if (!st.converged) {
+    mr.reason = "steady solve at omega = " + std::to_string(omega) + " rad/s failed: " + st.reason;
+    return mr;
+  }
+  mr.modes = modalAnalysis(sys, *lin, 0.0, mr.x, s.analysis.modes.count);
+  for (const auto& m : mr.modes) mr.kinds.push_back(beamModeKind(sys, mr.x, m.shape));
+  mr.ok = true;
+  return mr;
+}
+
+/// modes, mode_shapes and fan_plot (CASE_FORMAT.md: mode, frequency_hz, frequency_per_rev, damping_ratio,
+/// kind; per rev is 0 when Ω = 0), and the steady state the modes are taken about.
+AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& s) {
+  const auto t_start = Clock::now();
+  AnalysisResult res;
+  res.analysis = "modes";
+  res.method_note =
+      "shift-invert of the linearised pencil A x = -s B x about the steady state; infinite eigenvalues "
+      "(algebraic rows) dropped";
+  const std::vector<std::string> cols{"mode", "frequency_hz",         "frequency_per_rev", "damping_ratio",
+                                      "kind", "natural_frequency_hz", "real_1_s",          "imag_rad_s"};
+  try {
+    const double omega = model.rotor.omega_rad_s;
+    const ModalRun nominal = modalAtOmega(model, s, omega);
+    if (!nominal.ok) {
+      fail(res, nominal.reason);
+      res.wall_time_s = since(t_start);
+      return res;
+    }
+    {
+      RotorModel one = model;
+      one.rotor.blades = 1;
+      one.rotor.omega_time_function = TimeFunction{};
+      const auto rotor = makeRotor(one, omega);
+      ChannelSampler::Layout layout;  // the steady state's channels, without stations
+      layout.articulated = model.rotor.root == RotorSpec::Root::Articulated;
+      layout.control = model.rotor.control.enabled;
+      layout.clockwise = model.rotor.clockwise;
+      ChannelSampler sampler(res.channels, layout, nullptr);
+      sampler.sample(*rotor, 0.0, nominal.x, Eigen::VectorXd::Zero(nominal.x.size()));
+    }
+    auto records = [&](const ModalRun& mr, double om, bool fan) {
+      for (std::size_t k = 0; k < mr.modes.size(); ++k) {
+        const auto& m = mr.modes[k];
+        ModeRecord r;
+        r.mode = static_cast<int>(k + 1);
+        r.fan_plot = fan;
+        r.omega_rad_s = om;
+        r.eigenvalue = m.eigenvalue;
+        r.frequency_hz = m.frequency_hz;
+        r.frequency_per_rev = om > 0 ? 2.0 * M_PI * m.frequency_hz / om : 0.0;
+        r.damping_ratio = m.damping_ratio;
+        r.natural_frequency_hz = std::abs(m.eigenvalue) / (2.0 * M_PI);
+        r.kind = mr.kinds[k];
+        for (double v :
+             {r.frequency_hz, r.frequency_per_rev, r.damping_ratio, m.eigenvalue.real(), m.eigenvalue.imag()})
+          if (!std::isfinite(v)) throw NonFiniteOutput("non-finite modal result");
+        res.modes.push_back(r);
+      }
+    };
+    records(nominal, omega, false);
+    // mode_shapes: element-centre u and rotation parameters (real part, largest displacement = 1)
+    ChannelTable& shapes = res.channels.add(ChannelTable(
+        "mode_shapes", {"mode", "element", "r_m", "u1_m", "u2_m", "u3_m", "rot1", "rot2", "rot3"}, 2, 0));
+    shapes.setDigits(9);  // shapes are normalised: 9 significant digits
+    const BeamModel bm = buildBeamModel(model.rotor.blade, model.rotor.precone_rad);
+    for (std::size_t k = 0; k < nominal.modes.size(); ++k) {
+      const auto& sh = nominal.modes[k].shape;
+      double umax = 0;
+      for (int i = 0; i < bm.n; ++i)
+        umax = std::max(umax, sh.segment<3>(BeamSystem::elementState(i, 0)).cwiseAbs().maxCoeff());
+      for (int i = 0; i < bm.n; ++i) {
+        const int o = BeamSystem::elementState(i, 0);
+        const double sc = umax > 0 ? 1.0 / umax : 1.0;
+        shapes.append({double(k + 1), double(i + 1), bm.el[i].r_centre, sc * sh(o).real(),
+                       sc * sh(o + 1).real(), sc * sh(o + 2).real(), sc * sh(o + 3).real(),
+                       sc * sh(o + 4).real(), sc * sh(o + 5).real()});
+      }
+    }
+    for (double om : s.analysis.modes.omega_sweep_rad_s) {
+      const ModalRun mr = modalAtOmega(model, s, om);
+      if (!mr.ok) {
+        fail(res, mr.reason);
+        break;
+      }
+      records(mr, om, true);
+    }
+    res.ok = res.reason.empty();
+  } catch (const std::exception& e) {
+    fail(res, e.what());
+  }
+  res.wall_time_s = since(t_start);
+  return res;
+}
+
+}  // namespace
+
+RotorAnalysis::RotorAnalysis(RotorModel model, AnalysisSettings settings)
+    : model_(std::move(model)), settings_(std::move(settings)) {}
+
+AnalysisResult RotorAnalysis::steady() { return staticOrTransient(model_, settings_, false, 0.0, {}); }
+
+AnalysisResult RotorAnalysis::march(const AnalysisObserver& observe) {
+  return march(settings_.analysis.t_end_s, observe);
+}
+
+AnalysisResult RotorAnalysis::march(double t_end_s, const AnalysisObserver& observe) {
+  return staticOrTransient(model_, settings_, true, t_end_s, observe);
+}
+
+AnalysisResult RotorAnalysis::marchRevolutions(double revolutions, const AnalysisObserver& observe) {
+  const double omega = model_.rotor.omega_rad_s;
+  if (!(omega > 0)) throw std::invalid_argument("marchRevolutions needs rotor.omega_rad_s > 0");
+  return march(revolutions * 2.0 * std::numbers::pi / omega, observe);
+}
+
+AnalysisResult RotorAnalysis::periodic(const AnalysisObserver& observe) {
+  return periodicAnalysis(model_, settings_, false, observe);
+}
+
+AnalysisResult RotorAnalysis::trim(const AnalysisObserver& observe) {
+  return periodicAnalysis(model_, settings_, true, observe);
+}
+
+AnalysisResult RotorAnalysis::modes() { return modalAnalysisOf(model_, settings_); }
+
+AnalysisResult RotorAnalysis::run(const AnalysisObserver& observe) {
+  AnalysisResult r;
+  switch (settings_.analysis.type) {
+    case AnalysisSpec::Type::Static: r = steady(); break;
+    case AnalysisSpec::Type::Transient: r = march(observe); break;
+    case AnalysisSpec::Type::Modes: r = modes(); break;
+    case AnalysisSpec::Type::Periodic: r = periodic(observe); break;
+    case AnalysisSpec::Type::Trim: r = trim(observe); break;
+  }
+  r.analysis = typeName(settings_.analysis.type);
+  return r;
+}
+
+}  // namespace rotorsim
