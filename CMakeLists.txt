@@ -61,8 +61,18 @@ include(CMakePackageConfigHelpers)
 set(ROTORSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
 install(TARGETS rotorsim_lib EXPORT rotorsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS rotorsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/rotorsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+# The installed headers are the public API (docs/architecture.md): the model values, the analysis and its
+# results, the case reader and the output folder. Everything else is internal to the library.
+set(ROTORSIM_PUBLIC_HEADERS
+  core/channel_table.hpp core/csv_table.hpp core/errors.hpp math/time_function.hpp
+  io/case_reader.hpp io/case_spec.hpp io/output_folder.hpp io/run_case.hpp
+  simulation/analysis_result.hpp simulation/rotor_analysis.hpp simulation/rotor_model.hpp)
+file(GLOB ROTORSIM_MODEL_HEADERS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim/model/*.hpp)
+foreach(h IN LISTS ROTORSIM_PUBLIC_HEADERS ROTORSIM_MODEL_HEADERS)
+  get_filename_component(d ${h} DIRECTORY)
+  install(FILES include/rotorsim/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotorsim/${d})
+endforeach()
 install(EXPORT rotorsimTargets NAMESPACE rotorsim:: DESTINATION ${ROTORSIM_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/rotorsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake
   INSTALL_DESTINATION ${ROTORSIM_INSTALL_CMAKEDIR})
@@ -79,3 +89,4 @@ endif()
 if(ROTORSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(examples)

@@ -1224,9 +1224,6 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     if (!dt && !spr)
       fail(t, m.at("steps_per_rev"), "missing required key 'steps_per_rev' (or 'dt_s')",
            "steps_per_rev >= 8 for a " + type + " analysis");
-    if (a.integrator != AnalysisSpec::Integrator::Bdf2)
-      fail(*m.get("integrator"), m.at("integrator"), "a " + type + " analysis marches with bdf2 only",
-           "integrator: bdf2");
     const double period = 2.0 * std::numbers::pi / omega;
     const double steps = period / a.dt_s;
     const long long ns = std::llround(steps);

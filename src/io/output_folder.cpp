@@ -40,6 +40,16 @@ void writeConventions(std::ostream& y) {
     << "  flap_lag: \"flap_m = u3, lag_m = -u2 (positive aft)\"\n";
 }
 
+void writeIdaStatistics(std::ostream& y, const RunStatistics& st) {
+  y << "  ida:\n    steps: " << st.ida_steps << "\n    residual_evaluations: " << st.ida_residual_evaluations
+    << "\n    jacobian_evaluations: " << st.ida_jacobian_evaluations
+    << "\n    linear_setups: " << st.ida_linear_setups
+    << "\n    error_test_failures: " << st.ida_error_test_failures
+    << "\n    nonlinear_iterations: " << st.ida_nonlinear_iterations
+    << "\n    nonlinear_failures: " << st.ida_nonlinear_failures << "\n    last_order: " << st.ida_last_order
+    << "\n    last_step_s: " << st.ida_last_step_s << "\n";
+}
+
 }  // namespace
 
 // ----------------------------------------------------------------------------------------- table files --
@@ -216,15 +226,7 @@ void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r
       << "\n    newton_iterations_mean_per_step: "
       << (!st.ida && st.steps ? double(tr_newton) / double(st.steps) : 0.0)
       << "\n    factorizations: " << st.factorizations << "\n";
-    if (st.ida) {
-      y << "  ida:\n    steps: " << st.steps << "\n    residual_evaluations: " << st.ida_residual_evaluations
-        << "\n    jacobian_evaluations: " << st.ida_jacobian_evaluations
-        << "\n    linear_setups: " << st.ida_linear_setups
-        << "\n    error_test_failures: " << st.ida_error_test_failures
-        << "\n    nonlinear_iterations: " << st.ida_nonlinear_iterations
-        << "\n    nonlinear_failures: " << st.ida_nonlinear_failures
-        << "\n    last_order: " << st.ida_last_order << "\n    last_step_s: " << st.ida_last_step_s << "\n";
-    }
+    if (st.ida) writeIdaStatistics(y, st);
     y << "  output_rows: " << st.output_rows << "\n";
     y << "  timings_s:\n    assembly: " << st.assembly_s << "\n    factorization: " << st.factorization_s
       << "\n    solve: " << st.solve_s << "\n";
@@ -239,6 +241,7 @@ void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r
       << "\n    newton_iterations_mean_per_step: " << (st.steps ? double(m_newton) / double(st.steps) : 0.0)
       << "\n    newton_iterations_max_per_step: " << st.max_newton_iterations_per_step
       << "\n    factorizations: " << st.factorizations << "\n";
+    if (st.ida) writeIdaStatistics(y, st);
     y << "  timings_s:\n    assembly: " << st.assembly_s << "\n    factorization: " << st.factorization_s
       << "\n    solve: " << st.solve_s << "\n    airloads: " << st.airloads_s
       << "\n    inflow: " << st.inflow_s << "\n";

@@ -15,6 +15,8 @@
 #include "rotorsim/solve/newton.hpp"
 #include "rotorsim/solve/sparse_linear_solver.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
+#include "rotorsim/time/bdf2.hpp"
+#include "rotorsim/time/ida_integrator.hpp"
 
 namespace rotorsim::detail {
 
@@ -40,6 +42,39 @@ struct AnalysisSetup {
     no.modified = false;
     newton = std::make_unique<NewtonSolver>(*rotor, *lin, no);
     modified = s.analysis.jacobian_update == AnalysisSpec::JacobianUpdate::Modified;
+  }
+  /// The integrator of the settings (analysis.integrator) for steps of dt: BDF2 with this Newton, or IDA
+  /// through the same linear solver (error test on u, θ: time/ida_integrator.hpp).
+  std::unique_ptr<TimeIntegrator> makeIntegrator(const AnalysisSpec& an) {
+    if (an.integrator == AnalysisSpec::Integrator::Bdf2)
+      return std::make_unique<Bdf2Stepper>(*rotor, *newton, an.dt_s, modified);
+    IdaOptions io;
+    io.rtol = an.ida.rtol;
+    io.atol = an.ida.atol;
+    io.max_order = an.ida.max_order;
+    io.t_end = an.t_end_s;
+    io.output_dt = an.dt_s;
+    io.calc_ic = an.ida.calc_ic;
+    io.error_mask = rotor->errorControlMask();
+    io.linear = an.ida.linear == IdaSpec::Linear::Project ? IdaOptions::Linear::Project
+                                                          : IdaOptions::Linear::SundialsKlu;
+    return std::make_unique<IdaStepper>(*rotor, *lin, io, an.dt_s);
+  }
+  /// IDA's own counters into the statistics (nothing for BDF2).
+  static void idaStatistics(const TimeIntegrator& integ, RunStatistics& st) {
+    const auto* ida = dynamic_cast<const IdaStepper*>(&integ);
+    if (!ida) return;
+    const IdaStats& s = ida->idaStatistics();
+    st.ida = true;
+    st.ida_steps = s.steps;
+    st.ida_residual_evaluations = s.residual_evals;
+    st.ida_jacobian_evaluations = s.jacobian_evals;
+    st.ida_linear_setups = s.linear_setups;
+    st.ida_error_test_failures = s.error_test_failures;
+    st.ida_nonlinear_iterations = s.nonlinear_iterations;
+    st.ida_nonlinear_failures = s.nonlinear_failures;
+    st.ida_last_order = s.last_order;
+    st.ida_last_step_s = s.last_step;
   }
   void withAerodynamics(const RotorModel& model, AnalysisResult& res) {
     if (!model.rotor.aero.enabled) return;

@@ -246,7 +246,8 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
     }
   }
 
-  RotorMarch march(sys, newton, aero, S, an.dt_s, su.modified);
+  const std::unique_ptr<TimeIntegrator> integ = su.makeIntegrator(an);
+  RotorMarch march(sys, *integ, aero, S);
   march.start(x);
 
   // revolutions: every revolution marched (all periodic solutions, finite differences included)
@@ -416,6 +417,7 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
   rs.revolutions = st.revolutions;
   rs.airloads_s = st.airloads_s;
   rs.inflow_s = st.inflow_s;
+  AnalysisSetup::idaStatistics(*integ, rs);
   su.fillStatistics(rs, "march; the steady start uses full Newton");
 
   ps.converged = final_periodic.converged;

@@ -40,11 +40,12 @@ void RotorModel::resolve() {
   if (rotor.blades < 1) bad("rotor.blades", "an integer >= 1");
   if (b.elements < 1) bad("rotor.blade.elements", "an integer >= 1");
   if (b.root_radius_m < 0) bad("rotor.blade.root_radius_m", ">= 0 m");
-  if (rotor.radius_m > 0 && !(b.length_m > 0)) b.length_m = rotor.radius_m - b.root_radius_m;
+  if (rotor.radius_m > 0) {  // the radius, when set, fixes the beam length (as rotor.radius_m in a case)
+    if (!(rotor.radius_m > b.root_radius_m)) bad("rotor.radius_m", "> rotor.blade.root_radius_m");
+    b.length_m = rotor.radius_m - b.root_radius_m;
+  }
   if (!(b.length_m > 0)) bad("rotor.blade.length_m", "> 0 m, or rotor.radius_m > root_radius_m");
   const double tip = b.root_radius_m + b.length_m;
-  if (rotor.radius_m > 0 && std::abs(rotor.radius_m - tip) > 1e-9 * tip)
-    bad("rotor.radius_m", "root_radius_m + length_m = " + std::to_string(tip) + " m");
   rotor.radius_m = tip;
   if (b.sections.empty()) bad("rotor.blade.sections", "at least one station");
   const double tol = 1e-9 * std::max(1.0, tip);
@@ -131,7 +132,8 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
 
   std::string coupled_reason;
   Eigen::VectorXd x = sys.undeformedState(0.0, false);
-  RotorMarch march(sys, *su.newton, aero, 0, an.dt_s, su.modified);
+  const std::unique_ptr<TimeIntegrator> integ = su.makeIntegrator(an);
+  RotorMarch march(sys, *integ, aero, 0);
   try {
     if (!transient || an.initial_state == AnalysisSpec::InitialState::Steady) {
       const SteadyResult steady = steadyStart(an, sys, aero, *su.newton, x, coupled_reason);
@@ -162,38 +164,7 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
       p.result = &res;
       return observe(p);
     };
-    if (res.ok && use_ida) {
-      if (aero)
-        throw std::runtime_error(
-            "the IDA integrator does not take the loosely coupled airloads yet: use bdf2");
-      IdaOptions io;
-      io.rtol = an.ida.rtol;
-      io.atol = an.ida.atol;
-      io.max_order = an.ida.max_order;
-      io.t_end = t_end;
-      io.output_dt = an.dt_s * every;
-      io.calc_ic = an.ida.calc_ic;
-      io.error_mask = sys.errorControlMask();
-      io.linear = an.ida.linear == IdaSpec::Linear::Project ? IdaOptions::Linear::Project
-                                                            : IdaOptions::Linear::SundialsKlu;
-      const IdaResult ida =
-          integrateIda(sys, *su.lin, x, io, [&](long n, double t, const Eigen::VectorXd& xs) {
-            sampler.sample(sys, t, xs, zero);
-            return progress(n, t, xs, zero);
-          });
-      st.ida = true;
-      st.steps = ida.stats.steps;
-      st.ida_residual_evaluations = ida.stats.residual_evals;
-      st.ida_jacobian_evaluations = ida.stats.jacobian_evals;
-      st.ida_linear_setups = ida.stats.linear_setups;
-      st.ida_error_test_failures = ida.stats.error_test_failures;
-      st.ida_nonlinear_iterations = ida.stats.nonlinear_iterations;
-      st.ida_nonlinear_failures = ida.stats.nonlinear_failures;
-      st.ida_last_order = ida.stats.last_order;
-      st.ida_last_step_s = ida.stats.last_step;
-      if (!ida.completed)
-        fail(res, ida.reason, FailureLocation{ida.stats.steps, ida.t_reached, ida.residual_at_failure});
-    } else if (res.ok && transient) {
+    if (res.ok && transient) {
       march.start(x);
       bool stopped = false;
       const bool done = march.advance(
@@ -213,13 +184,15 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
       st.max_newton_iterations_per_step = ms.max_iterations_per_step;
       st.airloads_s = ms.airloads_s;
       st.inflow_s = ms.inflow_s;
+      AnalysisSetup::idaStatistics(*integ, st);
       if (stopped) {
         fail(res, "stopped by the observer at step " + std::to_string(march.step()));
       } else if (!done) {
         const Bdf2Result& f = march.failure();
         fail(res,
-             "Newton failed at step " + std::to_string(f.failed_step) +
-                 ", t = " + std::to_string(f.failed_time) + " s: " + f.reason,
+             use_ida ? f.reason
+                     : "Newton failed at step " + std::to_string(f.failed_step) +
+                           ", t = " + std::to_string(f.failed_time) + " s: " + f.reason,
              FailureLocation{f.failed_step, f.failed_time, f.failed_residual});
       }
     }

@@ -219,128 +219,252 @@ void collectStats(void* mem, IdaStats& s) {
 
 }  // namespace
 
+// --------------------------------------------------------------------------------------------- stepper --
+
+struct IdaStepper::Impl {
+  Impl(DaeSystem& s, SparseLinearSolver& l, const IdaOptions& o) : sys(s), lin(l), opt(o), w(s, l) {}
+  DaeSystem& sys;
+  SparseLinearSolver& lin;
+  IdaOptions opt;
+  Workspace w;
+  Handles h;
+  bool initialised = false;
+  std::string setup_error;
+  Eigen::VectorXd x, xdot, xprev;
+  double t = 0.0;
+
+  bool setupFailed(const char* what, int flag) {
+    setup_error = std::string("IDA set-up: ") + what + " failed (" + flagName(flag) + ")";
+    return false;
+  }
+  /// Creates IDA at (t0, x0, ẋ0), or re-initialises it there (IDAReInit: the history starts anew).
+  bool start(double t0, const Eigen::VectorXd& x0, const Eigen::VectorXd& xd0) {
+    const int n = sys.size();
+    if (x0.size() != n) {
+      setup_error = "IDA: state size does not match the system";
+      return false;
+    }
+    if (!(opt.output_dt > 0.0) || opt.max_order < 1 || opt.max_order > 5 ||
+        (opt.error_mask.size() != 0 && opt.error_mask.size() != n)) {
+      setup_error =
+          "IDA: invalid options (need t_end > 0, output_dt > 0, 1 <= max_order <= 5, error_mask empty "
+          "or of the system's size)";
+      return false;
+    }
+    t = t0;
+    x = x0;
+    xprev = x0;
+    xdot = xd0.size() == n ? xd0 : Eigen::VectorXd::Zero(n);
+    if (initialised) {
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(h.y), n) = x;
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(h.yp), n) = xdot;
+      int flag = IDAReInit(h.mem, t0, h.y, h.yp);
+      if (flag < 0) return setupFailed("IDAReInit", flag);
+      return true;
+    }
+    if (SUNContext_Create(nullptr, &h.ctx) != 0) return setupFailed("SUNContext_Create", IDA_MEM_FAIL);
+    h.y = N_VNew_Serial(n, h.ctx);
+    h.yp = N_VNew_Serial(n, h.ctx);
+    h.atol = N_VNew_Serial(n, h.ctx);
+    if (!h.y || !h.yp || !h.atol) return setupFailed("N_VNew_Serial", IDA_MEM_FAIL);
+    Eigen::Map<Eigen::VectorXd> yv(N_VGetArrayPointer(h.y), n), ypv(N_VGetArrayPointer(h.yp), n),
+        atolv(N_VGetArrayPointer(h.atol), n);
+    yv = x;
+    ypv = xdot;
+    atolv = opt.atol * sys.colScale();
+
+    h.mem = IDACreate(h.ctx);
+    if (!h.mem) return setupFailed("IDACreate", IDA_MEM_FAIL);
+    int flag;
+    if ((flag = IDASetErrHandlerFn(h.mem, errorHandler, &w)) < 0)
+      return setupFailed("IDASetErrHandlerFn", flag);
+    if ((flag = IDAInit(h.mem, residualFn, t0, h.y, h.yp)) < 0) return setupFailed("IDAInit", flag);
+    if ((flag = IDASetUserData(h.mem, &w)) < 0) return setupFailed("IDASetUserData", flag);
+    if ((flag = IDASVtolerances(h.mem, opt.rtol, h.atol)) < 0) return setupFailed("IDASVtolerances", flag);
+    if ((flag = IDASetMaxOrd(h.mem, opt.max_order)) < 0) return setupFailed("IDASetMaxOrd", flag);
+    if ((flag = IDASetMaxNumSteps(h.mem, opt.max_num_steps)) < 0)
+      return setupFailed("IDASetMaxNumSteps", flag);
+    if (opt.max_step > 0 && (flag = IDASetMaxStep(h.mem, opt.max_step)) < 0)
+      return setupFailed("IDASetMaxStep", flag);
+
+    const BlockSparseMatrix& jac = sys.jacobian();
+    if (opt.linear == IdaOptions::Linear::Project) {
+      lin.analyze(jac);
+      h.A = makeShellMatrix(h.ctx, &w);
+      h.LS = makeProjectSolver(h.ctx, &w);
+    } else {
+      w.colptr.assign(jac.colPtr().begin(), jac.colPtr().end());
+      w.rowidx.assign(jac.rowIdx().begin(), jac.rowIdx().end());
+      h.A = SUNSparseMatrix(n, n, jac.nonZeros(), CSC_MAT, h.ctx);
+      if (h.A) h.LS = SUNLinSol_KLU(h.y, h.A, h.ctx);
+    }
+    if (!h.A || !h.LS) return setupFailed("linear solver creation", IDA_MEM_FAIL);
+    if ((flag = IDASetLinearSolver(h.mem, h.LS, h.A)) < 0) return setupFailed("IDASetLinearSolver", flag);
+    if ((flag = IDASetJacFn(h.mem, jacobianFn)) < 0) return setupFailed("IDASetJacFn", flag);
+
+    // id vector: the differential unknowns for IDACalcIC, then the unknowns in the local error test (IDASetId
+    // documents both uses; IDASetSuppressAlg drops the id = 0 ones from the error test only).
+    h.id = N_VNew_Serial(n, h.ctx);
+    if (!h.id) return setupFailed("N_VNew_Serial", IDA_MEM_FAIL);
+    Eigen::Map<Eigen::VectorXd> idv(N_VGetArrayPointer(h.id), n);
+    if (opt.calc_ic) {
+      idv = sys.differentialMask();
+      if ((flag = IDASetId(h.mem, h.id)) < 0) return setupFailed("IDASetId", flag);
+      if ((flag = IDACalcIC(h.mem, IDA_YA_YDP_INIT, std::min(opt.output_dt, opt.t_end))) < 0) {
+        failure(flag, t0);
+        return false;
+      }
+      if ((flag = IDAGetConsistentIC(h.mem, h.y, h.yp)) < 0) return setupFailed("IDAGetConsistentIC", flag);
+      x = yv;
+      xdot = ypv;
+      xprev = x;
+    }
+    idv = opt.error_mask.size() == n ? opt.error_mask : sys.differentialMask();
+    if ((flag = IDASetId(h.mem, h.id)) < 0) return setupFailed("IDASetId", flag);
+    if ((flag = IDASetSuppressAlg(h.mem, SUNTRUE)) < 0) return setupFailed("IDASetSuppressAlg", flag);
+    initialised = true;
+    return true;
+  }
+
+  StepFailure fail;
+  void failure(int f, double tr) {
+    fail.reason = "IDA: " + flagName(f) + ": " + (w.callback_error.empty() ? w.message : w.callback_error) +
+                  " (t reached = " + fmtTime(tr) + ")";
+    fail.residual_norm = w.last_residual;
+    fail.time_s = tr;
+  }
+
+  // No IDASetStopTime: IDA may step past tout and interpolate back (the residual is defined there). With a
+  // stop time, a seed-beam run failed 1e-6 s before t_end (IDA_CONV_FAIL at h = 2e-15, cj ~ 1e15). Under
+  // loose coupling the loads set before a call therefore act from IDA's internal time onwards.
+  bool advanceTo(double tout) {
+    const int n = sys.size();
+    double tret = t;
+    const int flag = IDASolve(h.mem, tout, &tret, h.y, h.yp, IDA_NORMAL);
+    xprev = x;
+    x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(h.y), n);  // on failure: the last time reached
+    xdot = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(h.yp), n);
+    t = tret;
+    if (flag < 0) {
+      failure(flag, tret);
+      return false;
+    }
+    if (!sys.stateAcceptable(x)) {
+      fail.reason =
+          "IDA: a relative rotation exceeded 120 degrees (|theta| > 2 tan 60deg) at t = " + fmtTime(tret) +
+          "; IDA cannot rebase rotation references: use BDF2 for rotations this large";
+      fail.residual_norm = w.last_residual;
+      fail.time_s = tret;
+      return false;
+    }
+    return true;
+  }
+};
+
+IdaStepper::IdaStepper(DaeSystem& sys, SparseLinearSolver& lin, const IdaOptions& opt, double dt)
+    : TimeIntegrator(dt), impl_(std::make_unique<Impl>(sys, lin, opt)) {}
+
+IdaStepper::~IdaStepper() = default;
+
+void IdaStepper::init(long step, const Eigen::VectorXd& x, const Eigen::VectorXd& /*x_previous*/,
+                      const Eigen::VectorXd& xdot) {
+  step_ = step;
+  failure_ = StepFailure{};
+  impl_->fail = StepFailure{};
+  ok_ = impl_->start(time(), x, xdot);
+  if (impl_->h.mem) refreshStatistics();  // IDAReInit restarts IDA's counters
+  if (!ok_) {
+    failure_.reason = impl_->setup_error.empty() ? impl_->fail.reason : impl_->setup_error;
+    failure_.step = step;
+    failure_.time_s = time();
+  }
+}
+
+void IdaStepper::predict(Eigen::VectorXd& xp) const { xp = impl_->x + dt_ * impl_->xdot; }
+
+bool IdaStepper::step() {
+  if (!ok_) return false;
+  const long n = step_ + 1;
+  if (!stepTo(static_cast<double>(n) * dt_)) {
+    failure_.step = n;
+    return false;
+  }
+  step_ = n;
+  return true;
+}
+
+bool IdaStepper::stepTo(double t) {
+  if (!ok_) return false;
+  const bool ok = impl_->advanceTo(t);
+  refreshStatistics();
+  if (!ok) {
+    const long n = step_;
+    failure_ = impl_->fail;
+    failure_.step = n + 1;
+  }
+  return ok;
+}
+
+void IdaStepper::refreshStatistics() {
+  collectStats(impl_->h.mem, ida_stats_);
+  stats_.steps = ida_stats_.steps;
+  stats_.newton_iterations = ida_stats_.nonlinear_iterations;
+  stats_.factorizations = ida_stats_.linear_setups;
+  stats_.residual_evaluations = ida_stats_.residual_evals;
+  stats_.jacobian_evaluations = ida_stats_.jacobian_evals;
+  stats_.error_test_failures = ida_stats_.error_test_failures;
+  stats_.nonlinear_failures = ida_stats_.nonlinear_failures;
+  stats_.last_order = ida_stats_.last_order;
+  stats_.last_step_s = ida_stats_.last_step;
+}
+
+const Eigen::VectorXd& IdaStepper::state() const { return impl_->x; }
+const Eigen::VectorXd& IdaStepper::rate() const { return impl_->xdot; }
+const Eigen::VectorXd& IdaStepper::previous() const { return impl_->xprev; }
+double IdaStepper::reachedTime() const { return impl_->t; }
+
+// ----------------------------------------------------------------------------------------- integrateIda --
+
 IdaResult integrateIda(DaeSystem& sys, SparseLinearSolver& lin, Eigen::VectorXd& x, const IdaOptions& opt,
                        const std::function<bool(long, double, const Eigen::VectorXd&)>& on_output) {
   IdaResult res;
-  const int n = sys.size();
-  const double t0 = 0.0;
-  auto setupFailed = [&](const char* what, int flag) {
-    res.reason = std::string("IDA set-up: ") + what + " failed (" + flagName(flag) + ")";
-    return res;
-  };
-  if (x.size() != n) {
-    res.reason = "IDA: state size does not match the system";
-    return res;
-  }
-  if (!(opt.t_end > t0) || !(opt.output_dt > 0.0) || opt.max_order < 1 || opt.max_order > 5 ||
-      (opt.error_mask.size() != 0 && opt.error_mask.size() != n)) {
+  if (!(opt.t_end > 0.0)) {
     res.reason =
         "IDA: invalid options (need t_end > 0, output_dt > 0, 1 <= max_order <= 5, error_mask empty "
         "or of the system's size)";
     return res;
   }
-
-  Workspace w(sys, lin);
-  Handles h;
-  if (SUNContext_Create(nullptr, &h.ctx) != 0) return setupFailed("SUNContext_Create", IDA_MEM_FAIL);
-  h.y = N_VNew_Serial(n, h.ctx);
-  h.yp = N_VNew_Serial(n, h.ctx);
-  h.atol = N_VNew_Serial(n, h.ctx);
-  if (!h.y || !h.yp || !h.atol) return setupFailed("N_VNew_Serial", IDA_MEM_FAIL);
-  Eigen::Map<Eigen::VectorXd> yv(N_VGetArrayPointer(h.y), n), ypv(N_VGetArrayPointer(h.yp), n),
-      atolv(N_VGetArrayPointer(h.atol), n);
-  yv = x;
-  ypv.setZero();
-  atolv = opt.atol * sys.colScale();
-
-  h.mem = IDACreate(h.ctx);
-  if (!h.mem) return setupFailed("IDACreate", IDA_MEM_FAIL);
-  int flag;
-  if ((flag = IDASetErrHandlerFn(h.mem, errorHandler, &w)) < 0)
-    return setupFailed("IDASetErrHandlerFn", flag);
-  if ((flag = IDAInit(h.mem, residualFn, t0, h.y, h.yp)) < 0) return setupFailed("IDAInit", flag);
-  if ((flag = IDASetUserData(h.mem, &w)) < 0) return setupFailed("IDASetUserData", flag);
-  if ((flag = IDASVtolerances(h.mem, opt.rtol, h.atol)) < 0) return setupFailed("IDASVtolerances", flag);
-  if ((flag = IDASetMaxOrd(h.mem, opt.max_order)) < 0) return setupFailed("IDASetMaxOrd", flag);
-  if ((flag = IDASetMaxNumSteps(h.mem, opt.max_num_steps)) < 0) return setupFailed("IDASetMaxNumSteps", flag);
-  if (opt.max_step > 0 && (flag = IDASetMaxStep(h.mem, opt.max_step)) < 0)
-    return setupFailed("IDASetMaxStep", flag);
-
-  const BlockSparseMatrix& jac = sys.jacobian();
-  if (opt.linear == IdaOptions::Linear::Project) {
-    lin.analyze(jac);
-    h.A = makeShellMatrix(h.ctx, &w);
-    h.LS = makeProjectSolver(h.ctx, &w);
-  } else {
-    w.colptr.assign(jac.colPtr().begin(), jac.colPtr().end());
-    w.rowidx.assign(jac.rowIdx().begin(), jac.rowIdx().end());
-    h.A = SUNSparseMatrix(n, n, jac.nonZeros(), CSC_MAT, h.ctx);
-    if (h.A) h.LS = SUNLinSol_KLU(h.y, h.A, h.ctx);
+  IdaStepper ida(sys, lin, opt, opt.output_dt);
+  ida.init(0, x, x, Eigen::VectorXd());
+  if (!ida.failure().reason.empty()) {
+    res.reason = ida.failure().reason;
+    res.residual_at_failure = ida.failure().residual_norm;
+    res.stats = ida.idaStatistics();
+    return res;
   }
-  if (!h.A || !h.LS) return setupFailed("linear solver creation", IDA_MEM_FAIL);
-  if ((flag = IDASetLinearSolver(h.mem, h.LS, h.A)) < 0) return setupFailed("IDASetLinearSolver", flag);
-  if ((flag = IDASetJacFn(h.mem, jacobianFn)) < 0) return setupFailed("IDASetJacFn", flag);
-
-  auto fail = [&](int f, double t) {
-    res.reason = "IDA: " + flagName(f) + ": " + (w.callback_error.empty() ? w.message : w.callback_error) +
-                 " (t reached = " + fmtTime(t) + ")";
-    res.residual_at_failure = w.last_residual;
-  };
-
+  x = ida.state();
   // Output grid: t_k = k output_dt up to t_end (within a relative 1e-9), plus t_end if it is off the grid.
   const long k_grid = static_cast<long>(std::floor(opt.t_end / opt.output_dt * (1.0 + 1e-9)));
   const bool extra_end = opt.t_end - k_grid * opt.output_dt > 1e-9 * opt.t_end;
   const long k_last = k_grid + (extra_end ? 1 : 0);
-
-  // id vector: the differential unknowns for IDACalcIC, then the unknowns in the local error test (IDASetId
-  // documents both uses; IDASetSuppressAlg drops the id = 0 ones from the error test only).
-  h.id = N_VNew_Serial(n, h.ctx);
-  if (!h.id) return setupFailed("N_VNew_Serial", IDA_MEM_FAIL);
-  Eigen::Map<Eigen::VectorXd> idv(N_VGetArrayPointer(h.id), n);
-  if (opt.calc_ic) {
-    idv = sys.differentialMask();
-    if ((flag = IDASetId(h.mem, h.id)) < 0) return setupFailed("IDASetId", flag);
-    if ((flag = IDACalcIC(h.mem, IDA_YA_YDP_INIT, std::min(opt.output_dt, opt.t_end))) < 0) {
-      fail(flag, t0);
-      collectStats(h.mem, res.stats);
-      return res;
-    }
-    if ((flag = IDAGetConsistentIC(h.mem, h.y, h.yp)) < 0) return setupFailed("IDAGetConsistentIC", flag);
-    x = yv;
-  }
-  idv = opt.error_mask.size() == n ? opt.error_mask : sys.differentialMask();
-  if ((flag = IDASetId(h.mem, h.id)) < 0) return setupFailed("IDASetId", flag);
-  if ((flag = IDASetSuppressAlg(h.mem, SUNTRUE)) < 0) return setupFailed("IDASetSuppressAlg", flag);
-
-  // No IDASetStopTime: IDA may step past t_end and interpolate back (the residual is defined there). With a
-  // stop time, a seed-beam run failed 1e-6 s before t_end (IDA_CONV_FAIL at h = 2e-15, cj ~ 1e15).
-  double tret = t0;
   for (long k = 1; k <= k_last; ++k) {
     const double tout = (k > k_grid) ? opt.t_end : std::min(opt.t_end, k * opt.output_dt);
-    flag = IDASolve(h.mem, tout, &tret, h.y, h.yp, IDA_NORMAL);
-    if (flag < 0) {
-      x = yv;  // IDA leaves the solution at the last time it reached
-      res.t_reached = tret;
-      fail(flag, tret);
-      break;
-    }
-    x = yv;
-    res.t_reached = tret;
-    if (!sys.stateAcceptable(x)) {
-      res.reason =
-          "IDA: a relative rotation exceeded 120 degrees (|theta| > 2 tan 60deg) at t = " + fmtTime(tret) +
-          "; IDA cannot rebase rotation references: use BDF2 for rotations this large";
-      res.residual_at_failure = w.last_residual;
+    const bool ok = ida.stepTo(tout);
+    x = ida.state();
+    res.t_reached = ida.reachedTime();
+    if (!ok) {
+      res.reason = ida.failure().reason;
+      res.residual_at_failure = ida.failure().residual_norm;
       break;
     }
     ++res.outputs;
-    if (on_output && !on_output(k, tret, x)) {
+    if (on_output && !on_output(k, res.t_reached, x)) {
       res.reason = "output failed";
       break;
     }
     if (k == k_last) res.completed = true;
   }
-  collectStats(h.mem, res.stats);
+  res.stats = ida.idaStatistics();
   return res;
 }
 

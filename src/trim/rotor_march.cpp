@@ -26,12 +26,23 @@ double bladeFlapping(const BeamSystem& blade, const Eigen::VectorXd& x) {
 
 RotorMarch::RotorMarch(MultiBladeSystem& sys, NewtonSolver& newton, RotorAerodynamics* aero,
                        int steps_per_rev, double dt, bool modified)
-    : sys_(sys), newton_(newton), aero_(aero), steps_per_rev_(steps_per_rev), dt_(dt), modified_(modified) {
+    : sys_(sys), own_(std::make_unique<Bdf2Stepper>(sys, newton, dt, modified)), integ_(*own_), aero_(aero),
+      steps_per_rev_(steps_per_rev), dt_(dt) {
+  setUp();
+}
+
+RotorMarch::RotorMarch(MultiBladeSystem& sys, TimeIntegrator& integrator, RotorAerodynamics* aero,
+                       int steps_per_rev)
+    : sys_(sys), integ_(integrator), aero_(aero), steps_per_rev_(steps_per_rev), dt_(integrator.dt()) {
+  setUp();
+}
+
+void RotorMarch::setUp() {
   // configuration unknowns (u, θ of the elements and the tip, hinge angles), each over its scale
-  config_weight_ = Eigen::VectorXd::Zero(sys.size());
-  for (int m = 0; m < sys.blades(); ++m) {
-    const BeamSystem& b = sys.blade(m);
-    const int o = sys.offset(m);
+  config_weight_ = Eigen::VectorXd::Zero(sys_.size());
+  for (int m = 0; m < sys_.blades(); ++m) {
+    const BeamSystem& b = sys_.blade(m);
+    const int o = sys_.offset(m);
     auto mark = [&](int i, int n) {
       for (int k = i; k < i + n; ++k) config_weight_(o + k) = 1.0 / b.colScale()(k);
     };
@@ -39,15 +50,18 @@ RotorMarch::RotorMarch(MultiBladeSystem& sys, NewtonSolver& newton, RotorAerodyn
     mark(b.tipDisplacement(), 6);
     if (const auto& r = b.articulatedRoot()) mark(b.hingeAngles(), r->n_hinges);
   }
-  psi_.resize(static_cast<std::size_t>(steps_per_rev));
-  beta_.resize(static_cast<std::size_t>(steps_per_rev * sys.blades()));
-  ct_.resize(static_cast<std::size_t>(steps_per_rev));
+  const auto S = static_cast<std::size_t>(std::max(0, steps_per_rev_));
+  psi_.resize(S);
+  beta_.resize(S * static_cast<std::size_t>(sys_.blades()));
+  ct_.resize(S);
+  xdot_ = Eigen::VectorXd::Zero(sys_.size());
 }
 
 void RotorMarch::start(const Eigen::VectorXd& x0) {
   step_ = 0;
   x_ = x0;
   x_prev_ = x0;
+  xdot_ = Eigen::VectorXd::Zero(x0.size());  // a steady state (or the undeformed rotor at rest in frame a)
   if (aero_) aero_->computeLoads(0.0, x_);
 }
 
@@ -56,69 +70,73 @@ bool RotorMarch::advance(long steps, const StepObserver& observe, int record_eve
 }
 
 bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, bool collect) {
-  newton_.invalidate();
-  newton_.options().modified = modified_;
   stop_ = false;
+  last_ = Bdf2Result{};
   x_start_ = x_;
-  Bdf2Options bo;
-  bo.dt = dt_;
-  bo.first_step = step_;
-  bo.x_previous = &x_prev_;
-  bo.t_end = static_cast<double>(step_ + steps) * dt_;
-  bo.before_step = [&](double t, const Eigen::VectorXd& xp) {
+  integ_.init(step_, x_, x_prev_, xdot_);
+  const long first = step_;
+  const int nb = sys_.blades();
+  const IntegratorStatistics st0 = integ_.statistics();
+  bool ok = true;
+  for (long n = first + 1; n <= first + steps; ++n) {
+    const double t = static_cast<double>(n) * dt_;
+    integ_.predict(xp_);
     if (before_step_) before_step_(t);
     if (aero_) {
       const auto t0 = Clock::now();
       aero_->advanceInflow(dt_);
       const auto t1 = Clock::now();
-      aero_->computeLoads(t, xp);
+      aero_->computeLoads(t, xp_);
       stats_.inflow_s += seconds(t1 - t0);
       stats_.airloads_s += seconds(Clock::now() - t1);
     }
-  };
-  const long first = step_;
-  const int nb = sys_.blades();
-  Eigen::VectorXd xlast = x_;  // the previous converged state, for Ẋ
-  last_ = integrateBdf2(sys_, newton_, x_, bo, [&](long n, double t, const Eigen::VectorXd& xs) {
+    if (!integ_.step()) {
+      const StepFailure& f = integ_.failure();
+      last_ = Bdf2Result{};
+      last_.failed_step = f.step;
+      last_.failed_time = f.time_s;
+      last_.failed_residual = f.residual_norm;
+      last_.reason = f.reason;
+      last_.steps = n - 1;
+      ok = false;
+      break;
+    }
+    x_prev_ = integ_.previous();
+    x_ = integ_.state();
+    xdot_ = integ_.rate();
+    step_ = n;
+    ++stats_.steps;
     const auto k = static_cast<std::size_t>(n - first - 1);
     if (aero_) {
       const auto t0 = Clock::now();
       const bool record = record_every > 0 && ((n - first) % record_every == 0 || n - first == steps);
-      aero_->computeLoads(t, xs, record);
+      aero_->computeLoads(t, x_, record);
       stats_.airloads_s += seconds(Clock::now() - t0);
     }
     if (collect) {
       psi_[k] = sys_.blade(0).azimuth(t);
       for (int m = 0; m < nb; ++m)
         beta_[k * static_cast<std::size_t>(nb) + static_cast<std::size_t>(m)] =
-            bladeFlapping(sys_.blade(m), sys_.part(xs, m));
+            bladeFlapping(sys_.blade(m), sys_.part(x_, m));
       ct_[k] = aero_ ? aero_->totals().CT_over_sigma : 0.0;
     }
-    if (observe) {
-      // Ẋ of the step's BDF formula (backward Euler on the very first step)
-      if (n == 1)
-        xdot_ = (xs - xlast) / dt_;
-      else
-        xdot_ = (3.0 * xs - 4.0 * xlast + (n - first == 1 ? x_prev_ : xprev2_)) / (2.0 * dt_);
-      observe(n, t, xs, xdot_);
+    if (observe) observe(n, t, x_, xdot_);
+    if (stop_) {
+      ok = false;
+      last_ = Bdf2Result{};
+      last_.failed_step = n;
+      last_.failed_time = t;
+      last_.reason = "stopped after the step";
+      break;
     }
-    xprev2_ = xlast;
-    xlast = xs;
-    return !stop_;
-  });
-  stats_.newton_iterations += last_.newton_iterations;
-  stats_.factorizations += last_.factorizations;
-  stats_.max_iterations_per_step = std::max(stats_.max_iterations_per_step, last_.max_iterations_per_step);
-  if (!last_.completed || stop_) {
-    stats_.steps += std::max(0L, last_.steps - first);
-    step_ = std::max(first, last_.steps);
-    x_prev_ = last_.x_previous;
-    return false;
   }
-  stats_.steps += steps;
-  step_ = first + steps;
-  x_prev_ = last_.x_previous;
-  return true;
+  const IntegratorStatistics& st = integ_.statistics();
+  stats_.newton_iterations += st.newton_iterations - st0.newton_iterations;
+  stats_.factorizations += st.factorizations - st0.factorizations;
+  stats_.max_iterations_per_step =
+      std::max(stats_.max_iterations_per_step, st.max_newton_iterations_per_step);
+  if (ok) last_.completed = true;
+  return ok;
 }
 
 bool RotorMarch::revolution(RevolutionOutputs& out, const StepObserver& observe, bool record_sections) {
@@ -152,6 +170,7 @@ MarchSnapshot RotorMarch::snapshot() const {
   s.step = step_;
   s.x = x_;
   s.x_previous = x_prev_;
+  s.xdot = xdot_;
   for (int m = 0; m < sys_.blades(); ++m) s.references.push_back(sys_.blade(m).references());
   if (aero_) s.aero = aero_->saveState();
   return s;
@@ -161,6 +180,7 @@ void RotorMarch::restore(const MarchSnapshot& s) {
   step_ = s.step;
   x_ = s.x;
   x_prev_ = s.x_previous;
+  xdot_ = s.xdot.size() == s.x.size() ? s.xdot : Eigen::VectorXd::Zero(s.x.size());
   for (int m = 0; m < sys_.blades(); ++m)
     sys_.blade(m).setReferences(s.references[static_cast<std::size_t>(m)]);
   if (aero_) aero_->restoreState(s.aero);

@@ -39,6 +39,7 @@ struct RunStatistics {
   long output_rows = 0;
   // IDA (integrator: ida)
   bool ida = false;
+  long ida_steps = 0;  // IDA's own (variable) steps
   long ida_residual_evaluations = 0, ida_jacobian_evaluations = 0, ida_linear_setups = 0,
        ida_error_test_failures = 0, ida_nonlinear_iterations = 0, ida_nonlinear_failures = 0;
   int ida_last_order = 0;

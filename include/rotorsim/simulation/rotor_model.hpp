@@ -27,8 +27,8 @@ struct RotorModel {
   static RotorModel fromCase(const CaseSpec& spec);
 
   /// Derived values and consistency checks for a model built in code (the case reader does the same with
-  /// file positions): radius_m = root_radius_m + length_m, or length_m from radius_m when only the radius
-  /// is set; the spin-up function defaults to 1; stations sorted and on the blade. Throws
+  /// file positions): with rotor.radius_m set (> 0) the beam length is radius_m − root_radius_m, else
+  /// radius_m = root_radius_m + length_m; section stations on the blade and increasing. Throws
   /// std::invalid_argument naming the field and the expected range.
   void resolve();
 };

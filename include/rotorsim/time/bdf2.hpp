@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "rotorsim/solve/newton.hpp"
+#include "rotorsim/time/time_integrator.hpp"
 
 namespace rotorsim {
 
@@ -35,6 +36,36 @@ struct Bdf2Result {
   std::string reason;
   /// The state one step before the returned x (BDF2 history, for continuing the march).
   Eigen::VectorXd x_previous;
+};
+
+/// BDF2 as a TimeIntegrator (the formulas above): Newton on F(t, X, cX + b) = 0 per step, the predictor as
+/// Newton's start, backward Euler for step 1; ẋ = cX + b, the rate Newton solved with. Converged states go
+/// through DaeSystem::acceptState (rotation rebasing) with X_{n−1} re-expressed.
+class Bdf2Stepper final : public TimeIntegrator {
+public:
+  /// `modified`: modified Newton (the factorization is kept across steps; dropped at every init).
+  Bdf2Stepper(DaeSystem& sys, NewtonSolver& newton, double dt, bool modified);
+  const char* name() const override { return "bdf2"; }
+  void init(long step, const Eigen::VectorXd& x, const Eigen::VectorXd& x_previous,
+            const Eigen::VectorXd& xdot) override;
+  void predict(Eigen::VectorXd& xp) const override;
+  bool step() override;
+  const Eigen::VectorXd& state() const override { return x1_; }
+  const Eigen::VectorXd& rate() const override { return xdot_; }
+  const Eigen::VectorXd& previous() const override { return x2_; }
+  const IntegratorStatistics& statistics() const override { return stats_; }
+  /// init() drops Newton's factorization and sets its update (default), or leaves Newton as it is.
+  void setInvalidateOnInit(bool on) { invalidate_on_init_ = on; }
+
+private:
+  DaeSystem& sys_;
+  NewtonSolver& newton_;
+  bool modified_;
+  bool invalidate_on_init_ = true;
+  bool backward_euler_next_ = true;  // the first step of a start without history
+  Eigen::VectorXd x_, x1_, x2_, b_, xdot_;
+  std::vector<Eigen::VectorXd*> hist_;
+  IntegratorStatistics stats_;
 };
 
 /// Integrates from (first_step·dt, x) to t_end (steps first_step+1 … round(t_end/dt), t = n·dt). After every

@@ -31,10 +31,12 @@
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "rotorsim/assembly/dae_system.hpp"
 #include "rotorsim/solve/sparse_linear_solver.hpp"
+#include "rotorsim/time/time_integrator.hpp"
 
 namespace rotorsim {
 
@@ -74,6 +76,37 @@ struct IdaResult {
   IdaStats stats;
   std::string reason;  // on failure: "IDA: <flag name>: <IDA's message> (t reached = …)" or the 120° limit
   double residual_at_failure = 0.0;  // scaled ‖F_i / rowScale_i‖∞ of the last residual IDA evaluated
+};
+
+/// IDA as a TimeIntegrator: step() calls IDASolve to the next multiple of Δt (IDA keeps its own variable
+/// steps and order in between and interpolates); init() creates IDA, or re-initialises it (IDAReInit) at a
+/// snapshot (x, ẋ) — so a march resumed from a snapshot repeats bit for bit. predict() is x + Δt ẋ.
+/// opt.t_end is not used; opt.output_dt bounds IDACalcIC's first step.
+class IdaStepper final : public TimeIntegrator {
+public:
+  IdaStepper(DaeSystem& sys, SparseLinearSolver& lin, const IdaOptions& opt, double dt);
+  ~IdaStepper() override;
+  const char* name() const override { return "ida"; }
+  void init(long step, const Eigen::VectorXd& x, const Eigen::VectorXd& x_previous,
+            const Eigen::VectorXd& xdot) override;
+  void predict(Eigen::VectorXd& xp) const override;
+  bool step() override;
+  /// Advance to any time t (off the Δt grid: integrateIda's last output).
+  bool stepTo(double t);
+  const Eigen::VectorXd& state() const override;
+  const Eigen::VectorXd& rate() const override;
+  const Eigen::VectorXd& previous() const override;
+  const IntegratorStatistics& statistics() const override { return stats_; }
+  const IdaStats& idaStatistics() const { return ida_stats_; }
+  double reachedTime() const;
+
+private:
+  void refreshStatistics();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool ok_ = false;
+  IntegratorStatistics stats_;
+  IdaStats ida_stats_;
 };
 
 /// Integrates from (0, x) to opt.t_end. x on entry: a consistent state at t = 0 with Ẋ = 0 (e.g. the steady

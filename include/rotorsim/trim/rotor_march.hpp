@@ -1,12 +1,16 @@
-// RotorMarch: the rotor's time march revolution by revolution (BDF2, loosely coupled airloads), with
-// snapshots so a march can be resumed bit-identically (trim perturbations, the output pass).
+// RotorMarch: the one coupled march of every time-domain analysis (transient, periodic, trim): the rotor
+// advanced by a TimeIntegrator (BDF2 or IDA) with the loosely coupled airloads and inflow, step by step or
+// revolution by revolution, with snapshots so a march can be resumed bit-identically (trim perturbations,
+// the output pass).
 //
 // Step n (t_n = n Δt), with loose coupling as in the seed:
 //   1. inflow states advanced over Δt with the totals of the converged step n−1;
-//   2. airloads evaluated at the BDF2 predictor 2X_{n−1} − X_{n−2} and held during Newton;
-//   3. Newton on the BDF2 residual; 4. airloads (totals) of the converged X_n for the outputs and step n+1.
-// Newton's factorization is dropped at the start of every revolution, so a revolution is a deterministic
-// function of its starting snapshot and the controls.
+//   2. airloads evaluated at the integrator's prediction (BDF2: 2X_{n−1} − X_{n−2}; IDA: X + Δt Ẋ) and held
+//      during the step;
+//   3. the integrator's step; 4. airloads (totals) of the converged X_n for the outputs and step n+1.
+// The integrator is re-initialised at the start of every advance/revolution (BDF2: Newton's factorization
+// dropped; IDA: IDAReInit at (X, Ẋ)), so a revolution is a deterministic function of its starting snapshot
+// and the controls.
 //
 // Trim outputs of a revolution (S steps, samples at the end of each step):
 //   C_T/σ = (1/S) Σ C_T/σ(t_k);  β0, β1c, β1s = harmonics of each blade's flapping on its own azimuth ψ_m,
@@ -15,6 +19,7 @@
 //   axis).
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,8 +34,8 @@ namespace rotorsim {
 double bladeFlapping(const BeamSystem& blade, const Eigen::VectorXd& x);
 
 struct MarchSnapshot {
-  long step = 0;                  // index of the step that produced x
-  Eigen::VectorXd x, x_previous;  // BDF2 history
+  long step = 0;                        // index of the step that produced x
+  Eigen::VectorXd x, x_previous, xdot;  // BDF2 history; IDA restarts from (x, ẋ)
   std::vector<std::vector<Eigen::Matrix3d>> references;
   RotorAerodynamics::State aero;
 };
@@ -51,9 +56,11 @@ struct MarchStatistics {
 
 class RotorMarch {
 public:
-  /// `aero` may be null (vacuum). `modified`: modified Newton during the march.
+  /// BDF2 (time/bdf2.hpp) with `newton`; `aero` may be null (vacuum). `modified`: modified Newton.
   RotorMarch(MultiBladeSystem& sys, NewtonSolver& newton, RotorAerodynamics* aero, int steps_per_rev,
              double dt, bool modified);
+  /// Any integrator of the one interface (time/time_integrator.hpp): BDF2 or IDA. Its Δt is the march's.
+  RotorMarch(MultiBladeSystem& sys, TimeIntegrator& integrator, RotorAerodynamics* aero, int steps_per_rev);
 
   /// The state at t = 0 (e.g. the steady solution); the airloads of x0 are computed.
   void start(const Eigen::VectorXd& x0);
@@ -85,19 +92,22 @@ public:
   int stepsPerRevolution() const { return steps_per_rev_; }
   double dt() const { return dt_; }
   const MarchStatistics& statistics() const { return stats_; }
+  /// Where and why the last step failed (failed_step, failed_time, failed_residual, reason).
   const Bdf2Result& failure() const { return last_; }
+  const TimeIntegrator& integrator() const { return integ_; }
   MultiBladeSystem& system() { return sys_; }
 
 private:
   bool run(long steps, const StepObserver& observe, int record_every, bool collect);
+  void setUp();
   MultiBladeSystem& sys_;
-  NewtonSolver& newton_;
+  std::unique_ptr<TimeIntegrator> own_;
+  TimeIntegrator& integ_;
   RotorAerodynamics* aero_;
   int steps_per_rev_;
   double dt_;
-  bool modified_;
   long step_ = 0;
-  Eigen::VectorXd x_, x_prev_, x_start_, xdot_, xprev2_, config_weight_;
+  Eigen::VectorXd x_, x_prev_, x_start_, xdot_, xp_, config_weight_;
   std::vector<double> psi_, beta_, ct_;
   std::function<void(double)> before_step_;
   Bdf2Result last_;
