@@ -46,6 +46,7 @@ struct AnalysisSetup {
   /// The integrator of the settings (analysis.integrator) for steps of dt: BDF2 with this Newton, or IDA
   /// through the same linear solver (error test on u, θ: time/ida_integrator.hpp).
   std::unique_ptr<TimeIntegrator> makeIntegrator(const AnalysisSpec& an) {
+    const bool model_has_aero = aero != nullptr;
     if (an.integrator == AnalysisSpec::Integrator::Bdf2)
       return std::make_unique<Bdf2Stepper>(*rotor, *newton, an.dt_s, modified);
     IdaOptions io;
@@ -56,6 +57,9 @@ struct AnalysisSetup {
     io.output_dt = an.dt_s;
     io.calc_ic = an.ida.calc_ic;
     io.error_mask = rotor->errorControlMask();
+    // Loose coupling: the airloads change every Δt, so IDA's own steps must not span two of them (an
+    // internal step longer than Δt would use the loads of its first Δt throughout and skip the others).
+    if (model_has_aero) io.max_step = an.dt_s;
     io.linear = an.ida.linear == IdaSpec::Linear::Project ? IdaOptions::Linear::Project
                                                           : IdaOptions::Linear::SundialsKlu;
     return std::make_unique<IdaStepper>(*rotor, *lin, io, an.dt_s);
