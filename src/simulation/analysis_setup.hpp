@@ -17,6 +17,7 @@
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/time/bdf2.hpp"
 #include "rotorsim/time/ida_integrator.hpp"
+#include "rotorsim/trim/rotor_march.hpp"
 
 namespace rotorsim::detail {
 
@@ -63,6 +64,19 @@ struct AnalysisSetup {
     io.linear = an.ida.linear == IdaSpec::Linear::Project ? IdaOptions::Linear::Project
                                                           : IdaOptions::Linear::SundialsKlu;
     return std::make_unique<IdaStepper>(*rotor, *lin, io, an.dt_s);
+  }
+  /// The march's counts and timings (and IDA's own counters) into the statistics; Newton iterations add
+  /// to those of the steady start.
+  static void marchStatistics(const RotorMarch& march, RunStatistics& st) {
+    const MarchStatistics& ms = march.statistics();
+    st.steps = ms.steps;
+    st.newton_iterations += ms.newton_iterations;
+    st.factorizations = ms.factorizations;
+    st.max_newton_iterations_per_step = ms.max_iterations_per_step;
+    st.revolutions = ms.revolutions;
+    st.airloads_s = ms.airloads_s;
+    st.inflow_s = ms.inflow_s;
+    idaStatistics(march.integrator(), st);
   }
   /// IDA's own counters into the statistics (nothing for BDF2).
   static void idaStatistics(const TimeIntegrator& integ, RunStatistics& st) {
@@ -128,6 +142,24 @@ inline SteadyResult steadyStart(const AnalysisSpec& an, MultiBladeSystem& sys, R
   reason = cs.reason;
   st.reason = reason.c_str();
   return st;
+}
+
+/// What an observer sees after a revolution or a trim iteration of a periodic march.
+inline AnalysisProgress revolutionProgress(AnalysisProgress::Kind kind, const RotorMarch& march,
+                                           long revolutions, int solution, const RevolutionOutputs& o,
+                                           const AnalysisResult& res) {
+  constexpr double kDeg = M_PI / 180.0;
+  AnalysisProgress p;
+  p.kind = kind;
+  p.step = march.step();
+  p.time_s = march.time();
+  p.revolution = static_cast<int>(revolutions);
+  p.solution = solution;
+  p.CT_over_sigma = o.CT_over_sigma;
+  p.beta1c_deg = o.beta1c / kDeg;
+  p.beta1s_deg = o.beta1s / kDeg;
+  p.result = &res;
+  return p;
 }
 
 /// Periodic and trim analyses (src/simulation/periodic_analysis.cpp).

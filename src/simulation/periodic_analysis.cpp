@@ -262,16 +262,8 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
     revs.append({double(rev_count), march.time(), double(solution), o.CT_over_sigma, o.beta0 / kDeg,
                  o.beta1c / kDeg, o.beta1s / kDeg, o.state_change});
     if (observe) {
-      AnalysisProgress p;
-      p.kind = AnalysisProgress::Kind::Revolution;
-      p.step = march.step();
-      p.time_s = march.time();
-      p.revolution = static_cast<int>(rev_count);
-      p.solution = solution;
-      p.CT_over_sigma = o.CT_over_sigma;
-      p.beta1c_deg = o.beta1c / kDeg;
-      p.beta1s_deg = o.beta1s / kDeg;
-      p.result = &res;
+      const AnalysisProgress p =
+          revolutionProgress(AnalysisProgress::Kind::Revolution, march, rev_count, solution, o, res);
       if (!observe(p) && !stopped) {
         stopped = true;
         throw std::runtime_error("stopped by the observer after revolution " + std::to_string(rev_count));
@@ -316,16 +308,8 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
         trim_table.append(v.data());
         ++solution;
         if (observe) {
-          AnalysisProgress pr;
-          pr.kind = AnalysisProgress::Kind::TrimIteration;
-          pr.step = march.step();
-          pr.time_s = march.time();
-          pr.revolution = static_cast<int>(rev_count);
-          pr.solution = solution;
-          pr.CT_over_sigma = p.last.CT_over_sigma;
-          pr.beta1c_deg = p.last.beta1c / kDeg;
-          pr.beta1s_deg = p.last.beta1s / kDeg;
-          pr.result = &res;
+          const AnalysisProgress pr = revolutionProgress(AnalysisProgress::Kind::TrimIteration, march,
+                                                         rev_count, solution, p.last, res);
           if (!observe(pr))
             throw std::runtime_error("stopped by the observer after trim iteration " +
                                      std::to_string(it.iteration));
@@ -410,14 +394,7 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
                                    ? "the output files hold the best revolution reached (see periodic/trim)"
                                    : "no revolution completed";
   }
-  rs.steps = st.steps;
-  rs.newton_iterations += st.newton_iterations;
-  rs.factorizations = st.factorizations;
-  rs.max_newton_iterations_per_step = st.max_iterations_per_step;
-  rs.revolutions = st.revolutions;
-  rs.airloads_s = st.airloads_s;
-  rs.inflow_s = st.inflow_s;
-  AnalysisSetup::idaStatistics(*integ, rs);
+  AnalysisSetup::marchStatistics(march, rs);
   su.fillStatistics(rs, "march; the steady start uses full Newton");
 
   ps.converged = final_periodic.converged;

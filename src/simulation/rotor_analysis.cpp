@@ -177,14 +177,7 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
             }
           },
           every);
-      const MarchStatistics& ms = march.statistics();
-      st.steps = ms.steps;
-      st.newton_iterations += ms.newton_iterations;
-      st.factorizations = ms.factorizations;
-      st.max_newton_iterations_per_step = ms.max_iterations_per_step;
-      st.airloads_s = ms.airloads_s;
-      st.inflow_s = ms.inflow_s;
-      AnalysisSetup::idaStatistics(*integ, st);
+      AnalysisSetup::marchStatistics(march, st);
       if (stopped) {
         fail(res, "stopped by the observer at step " + std::to_string(march.step()));
       } else if (!done) {
