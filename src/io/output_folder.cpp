@@ -75,10 +75,12 @@ void TableFile::check() {
 }
 
 void TableFile::sync(const ChannelTable& t) {
-  const std::size_t n = t.columnCount(), rows = t.rows();
+  const std::size_t n = t.columnCount(), first = t.rowsDropped(), rows = first + t.rows();
   const int digits = t.digits();
+  if (written_ < first)
+    throw std::logic_error("rows of " + t.name() + " were dropped before " + path_ + " got them");
   for (; written_ < rows; ++written_) {
-    const auto v = t.row(written_);
+    const auto v = t.row(written_ - first);
     for (std::size_t i = 0; i < n; ++i) {
       if (i) std::fputc(',', f_);
       if (t.isInteger(i))

@@ -12,7 +12,9 @@ namespace rotorsim {
 RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_progress) {
   const auto t0 = std::chrono::steady_clock::now();
   OutputFolder folder(outdir);
-  RotorAnalysis analysis(RotorModel::fromCase(spec), AnalysisSettings::fromCase(spec));
+  AnalysisSettings settings = AnalysisSettings::fromCase(spec);
+  settings.keep_channel_rows = false;  // the folder takes the rows as they come: constant memory
+  RotorAnalysis analysis(RotorModel::fromCase(spec), settings);
   long last_pct = -1;
   const auto observe = [&](const AnalysisProgress& p) {
     if (p.kind == AnalysisProgress::Kind::Step) {

@@ -162,7 +162,10 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
       p.x = &xs;
       p.xdot = &xd;
       p.result = &res;
-      return observe(p);
+      const bool go_on = observe(p);
+      if (!s.keep_channel_rows)
+        for (ChannelTable& t : res.channels.tables()) t.dropRows();
+      return go_on;
     };
     if (res.ok && transient) {
       march.start(x);

@@ -84,6 +84,13 @@ public:
     append(v.begin());
   }
   void clear() { values_.clear(); }
+  /// Release the rows held so far (a consumer has taken them, e.g. written them to a file); rowsDropped()
+  /// counts them, so row numbers stay global: row i of the table is row rowsDropped() + i of the channel.
+  void dropRows() {
+    dropped_ += rows();
+    values_.clear();
+  }
+  std::size_t rowsDropped() const { return dropped_; }
   /// Significant digits a writer prints (12 unless a table's values carry fewer, e.g. normalised shapes).
   int digits() const { return digits_; }
   void setDigits(int d) { digits_ = d; }
@@ -93,6 +100,7 @@ private:
   std::string name_;
   std::vector<std::string> columns_;
   int ints_ = 0, first_int_ = 2, digits_ = 12;
+  std::size_t dropped_ = 0;
   std::vector<double> values_;
 };
 

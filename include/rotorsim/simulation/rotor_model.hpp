@@ -37,6 +37,9 @@ struct AnalysisSettings {
   AnalysisSpec analysis;
   TrimSpec trim;
   OutputSpec output;
+  /// Keep every row of a transient march's channels in the result (true), or only those since the last
+  /// observer call (false: the observer takes them, e.g. writes them to disk; memory stays constant).
+  bool keep_channel_rows = true;
 
   static AnalysisSettings fromCase(const CaseSpec& spec);
   /// Steps per revolution for periodic and trim analyses: from steps_per_rev, or from dt_s and Ω.
