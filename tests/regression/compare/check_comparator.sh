@@ -9,13 +9,19 @@ if (($# != 4)); then
   echo "usage: bash check_comparator.sh COMPARATOR TOLERANCES_YAML REFERENCE_CASE_DIR SCRATCH_DIR" >&2
   exit 2
 fi
-compare=$1 tolerances=$2 ref=$3 scratch=$4
-name=$(basename "$ref")
+compare=$1 tolerances=$2 source=$3 scratch=$4
+name=$(basename "$source")
 failures=0
 
-fresh() {  # a fresh copy of the reference folder, named like the case (the comparator takes the case from it)
-  rm -rf "$scratch"
-  mkdir -p "$scratch"
+# The reference: the files of the case these checks use (not its 1.3 MB harmonics.csv: quicker), in a folder
+# named like the case (the comparator takes the case's tolerances from it).
+rm -rf "$scratch"
+ref=$scratch/reference/$name
+mkdir -p "$ref"
+for f in tip.csv span.csv hinges.csv pitch_link.csv airloads.csv run_scalars.csv; do cp "$source/$f" "$ref/"; done
+
+fresh() {  # a fresh copy of the reference folder, the "output" that each check alters
+  rm -rf "$scratch/$name"
   cp -r "$ref" "$scratch/$name"
 }
 
