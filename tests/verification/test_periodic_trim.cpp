@@ -13,6 +13,8 @@
 #include "rotorsim/io/run_case.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
+#include "rotorsim/time/bdf2.hpp"
+#include "rotorsim/time/ida_integrator.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
 #include "support/output_files.hpp"
 
@@ -86,21 +88,31 @@ TEST_CASE("periodic march: a resumed march is bit-identical to an uninterrupted 
   RotorAerodynamics aero(spec.rotor, spec.flight, *rotor);
   Eigen::VectorXd x0 = rotor->undeformedState(0.0, true);
   REQUIRE(solveCoupledSteady(*rotor, aero, newton, x0, SteadyOptions{}).converged);
-  RotorMarch march(*rotor, newton, &aero, spec.analysis.steps_per_rev, spec.analysis.dt_s, true);
-  march.start(x0);
-  RevolutionOutputs o1, o2, o2b;
-  REQUIRE(march.revolution(o1));
-  const MarchSnapshot s1 = march.snapshot();
-  REQUIRE(march.revolution(o2));
-  const Eigen::VectorXd x2 = march.state();
-  REQUIRE(march.revolution(o1));  // move on, then come back
-  march.restore(s1);
-  REQUIRE(march.revolution(o2b));
-  CHECK(march.step() == 2 * spec.analysis.steps_per_rev);
-  CHECK((march.state() - x2).cwiseAbs().maxCoeff() == 0.0);
-  CHECK(o2b.CT_over_sigma == o2.CT_over_sigma);
-  CHECK(o2b.beta1c == o2.beta1c);
-  CHECK(o2b.beta1s == o2.beta1s);
+  // both integrators of the one interface: BDF2 (Newton's factorization dropped at every revolution) and
+  // IDA (re-initialised at every revolution from the snapshot's X, Ẋ)
+  Bdf2Stepper bdf2(*rotor, newton, spec.analysis.dt_s, true);
+  IdaOptions io;
+  io.error_mask = rotor->errorControlMask();
+  io.output_dt = io.max_step = spec.analysis.dt_s;
+  IdaStepper ida(*rotor, *lin, io, spec.analysis.dt_s);
+  for (TimeIntegrator* integ : {static_cast<TimeIntegrator*>(&bdf2), static_cast<TimeIntegrator*>(&ida)}) {
+    INFO("integrator " << integ->name());
+    RotorMarch march(*rotor, *integ, &aero, spec.analysis.steps_per_rev);
+    march.start(x0);
+    RevolutionOutputs o1, o2, o2b;
+    REQUIRE(march.revolution(o1));
+    const MarchSnapshot s1 = march.snapshot();
+    REQUIRE(march.revolution(o2));
+    const Eigen::VectorXd x2 = march.state();
+    REQUIRE(march.revolution(o1));  // move on, then come back
+    march.restore(s1);
+    REQUIRE(march.revolution(o2b));
+    CHECK(march.step() == 2 * spec.analysis.steps_per_rev);
+    CHECK((march.state() - x2).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(o2b.CT_over_sigma == o2.CT_over_sigma);
+    CHECK(o2b.beta1c == o2.beta1c);
+    CHECK(o2b.beta1s == o2.beta1s);
+  }
 }
 
 TEST_CASE("trim run: converges, and a repeat run writes bit-identical files", "[verification]") {
