@@ -101,14 +101,8 @@ struct AnalysisSetup {
     aero->writeAirfoils(af);
     res.airfoil_tables = af.str();
   }
-  ChannelSampler::Layout layout(const RotorModel& model, const AnalysisSettings& s) const {
-    ChannelSampler::Layout l;
-    l.articulated = model.rotor.root == RotorSpec::Root::Articulated;
-    l.control = model.rotor.control.enabled;
-    l.clockwise = model.rotor.clockwise;
-    l.stations_r_over_R = s.output.stations_r_over_R;
-    l.radius = model.rotor.radius_m;
-    return l;
+  static ChannelSampler::Layout layout(const RotorModel& model, const AnalysisSettings& s) {
+    return ChannelSampler::layoutOf(model.rotor, s.output.stations_r_over_R);
   }
   /// Size, linear solver, Jacobian update and Newton's timings into the result's statistics.
   void fillStatistics(RunStatistics& st, const char* update_note) const {

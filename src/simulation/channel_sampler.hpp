@@ -41,6 +41,17 @@ public:
     std::vector<double> stations_r_over_R;
     double radius = 1.0;
   };
+  /// The tables a rotor has (hinges with an articulated root, pitch link and swashplate with a control
+  /// system, stations if any are asked for).
+  static Layout layoutOf(const RotorSpec& rotor, const std::vector<double>& stations_r_over_R) {
+    Layout l;
+    l.articulated = rotor.root == RotorSpec::Root::Articulated;
+    l.control = rotor.control.enabled;
+    l.clockwise = rotor.clockwise;
+    l.stations_r_over_R = stations_r_over_R;
+    l.radius = rotor.radius_m;
+    return l;
+  }
   /// Adds the structural tables (and the aerodynamic ones if `aero`) to `set`.
   ChannelSampler(ChannelSet& set, const Layout& layout, const RotorAerodynamics* aero);
 

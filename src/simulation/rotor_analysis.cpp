@@ -265,11 +265,8 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
       one.rotor.blades = 1;
       one.rotor.omega_time_function = TimeFunction{};
       const auto rotor = makeRotor(one, omega);
-      ChannelSampler::Layout layout;  // the steady state's channels, without stations
-      layout.articulated = model.rotor.root == RotorSpec::Root::Articulated;
-      layout.control = model.rotor.control.enabled;
-      layout.clockwise = model.rotor.clockwise;
-      ChannelSampler sampler(res.channels, layout, nullptr);
+      // the steady state's channels (no stations)
+      ChannelSampler sampler(res.channels, ChannelSampler::layoutOf(model.rotor, {}), nullptr);
       sampler.sample(*rotor, 0.0, nominal.x, Eigen::VectorXd::Zero(nominal.x.size()));
     }
     auto records = [&](const ModalRun& mr, double om, bool fan) {
