@@ -64,8 +64,8 @@ install(TARGETS rotorsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The installed headers are the public API (docs/architecture.md): the model values, the analysis and its
 # results, the case reader and the output folder. Everything else is internal to the library.
 set(ROTORSIM_PUBLIC_HEADERS
-  core/channel_table.hpp core/csv_table.hpp core/errors.hpp math/time_function.hpp
-  io/case_reader.hpp io/case_spec.hpp io/output_folder.hpp io/run_case.hpp
+  core/channel_table.hpp core/errors.hpp math/time_function.hpp
+  io/case_reader.hpp io/case_spec.hpp io/csv_table.hpp io/output_folder.hpp io/run_case.hpp
   simulation/analysis_result.hpp simulation/rotor_analysis.hpp simulation/rotor_model.hpp)
 file(GLOB ROTORSIM_MODEL_HEADERS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim
   ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim/model/*.hpp)

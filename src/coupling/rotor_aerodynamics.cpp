@@ -57,26 +57,18 @@ RotorAerodynamics::RotorAerodynamics(const RotorSpec& rotor, const FlightSpec& f
     : rotor_(rotor), flight_(flight), sys_(system) {
   R_ = rotor.radius_m;
   const AeroSpec& as = rotor.aero;
-  auto make = [](const AeroSpec::Station& st) {
-    switch (st.airfoil) {
-      case AeroSpec::Airfoil::C81: return std::make_shared<const AirfoilTable>(readC81(st.file));
-      case AeroSpec::Airfoil::Csv: return std::make_shared<const AirfoilTable>(readCsvPolar(st.file));
-      default:
-        return std::make_shared<const AirfoilTable>(
-            linearAirfoil(st.cl_alpha_per_rad, st.alpha0_rad, st.cd0, st.cm0));
-    }
+  // The tables come with the model (the case reader read any file); the linear model from its parameters.
+  auto make = [](AeroSpec::Airfoil kind, double cl_alpha, double alpha0, double cd0, double cm0,
+                 const AirfoilData& table) {
+    if (kind == AeroSpec::Airfoil::Linear)
+      return std::make_shared<const AirfoilTable>(linearAirfoil(cl_alpha, alpha0, cd0, cm0));
+    return std::make_shared<const AirfoilTable>(AirfoilTable::fromData(table));
   };
   if (as.stations.empty()) {
-    AeroSpec::Station st;
-    st.airfoil = as.airfoil;
-    st.cl_alpha_per_rad = as.cl_alpha_per_rad;
-    st.alpha0_rad = as.alpha0_rad;
-    st.cd0 = as.cd0;
-    st.cm0 = as.cm0;
-    st.file = as.airfoil_file;
-    airfoils_.add(0.0, make(st));
+    airfoils_.add(0.0, make(as.airfoil, as.cl_alpha_per_rad, as.alpha0_rad, as.cd0, as.cm0, as.airfoil_table));
   } else {
-    for (const auto& st : as.stations) airfoils_.add(st.r_m, make(st));
+    for (const auto& st : as.stations)
+      airfoils_.add(st.r_m, make(st.airfoil, st.cl_alpha_per_rad, st.alpha0_rad, st.cd0, st.cm0, st.table));
   }
   // mean chord over the lifting span
   const double r0 = rotor.aero.root_cutout_m;
@@ -138,13 +130,6 @@ void RotorAerodynamics::coefficients(double r, double alpha, double mach, double
   cl = c.cl;
   cd = c.cd;
   cm = c.cm;
-}
-
-void RotorAerodynamics::writeAirfoils(std::ostream& out) const {
-  for (std::size_t k = 0; k < airfoils_.size(); ++k) {
-    if (airfoils_.size() > 1) out << "# station r_m = " << airfoils_.radius(k) << "\n";
-    writeTable(out, airfoils_.table(k));
-  }
 }
 
 double RotorAerodynamics::freeStreamInflow() const {

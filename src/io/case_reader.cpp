@@ -5,7 +5,7 @@
 
 #include "rotorsim/core/text.hpp"
 
-#include "rotorsim/aero/airfoil_table.hpp"
+#include "rotorsim/io/airfoil_files.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -928,11 +928,11 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
       } else if (const Tree* cn = fm.get("c81")) {
         st.airfoil = AeroSpec::Airfoil::C81;
         st.file = resolveFile(*cn, fm.at("c81"), "a C81 airfoil table");
-        (void)readC81(st.file);  // validated here: errors name the table file, line and field
+        st.table = readC81(st.file).data();  // read and validated here: errors name the file, line and field
       } else if (const Tree* cs = fm.get("csv")) {
         st.airfoil = AeroSpec::Airfoil::Csv;
         st.file = resolveFile(*cs, fm.at("csv"), "a CSV polar (alpha_deg, cl, cd, cm)");
-        (void)readCsvPolar(st.file);
+        st.table = readCsvPolar(st.file).data();
       } else {
         fail(af, ap, "no airfoil given", "one of linear, c81, csv");
       }
@@ -967,6 +967,7 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
       a.cd0 = st.cd0;
       a.cm0 = st.cm0;
       a.airfoil_file = st.file;
+      a.airfoil_table = st.table;
     }
     a.ac_offset_m = numberOr(am, "aero_centre_offset_m", 0.0);
     a.root_cutout_m = numberOr(am, "root_cutout_m", beam_root, kNonNegative);

@@ -8,6 +8,7 @@
 #include "channel_sampler.hpp"
 #include "rotorsim/assembly/multi_blade_system.hpp"
 #include "rotorsim/coupling/rotor_aerodynamics.hpp"
+#include "rotorsim/io/airfoil_files.hpp"
 #include "rotorsim/simulation/analysis_result.hpp"
 #include "rotorsim/simulation/rotor_analysis.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
@@ -80,7 +81,7 @@ struct AnalysisSetup {
     if (!model.rotor.aero.enabled) return;
     aero = std::make_unique<RotorAerodynamics>(model.rotor, model.flight, *rotor);
     std::ostringstream af;  // the table actually used (CONVENTIONS.md)
-    aero->writeAirfoils(af);
+    writeAirfoils(af, aero->airfoils());
     res.airfoil_tables = af.str();
   }
   ChannelSampler::Layout layout(const RotorModel& model, const AnalysisSettings& s) const {

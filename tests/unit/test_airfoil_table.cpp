@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "rotorsim/aero/airfoil_table.hpp"
+#include "rotorsim/io/airfoil_files.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "rotorsim/aero/lifting_line_section.hpp"
-#include "rotorsim/core/csv_table.hpp"
+#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/io/run_case.hpp"
 

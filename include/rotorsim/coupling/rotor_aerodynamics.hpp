@@ -55,8 +55,8 @@ public:
   const RotorTotals& totals() const { return totals_; }
   const std::vector<SectionRecord>& sections() const { return records_; }
   double sigma() const { return sigma_; }
-  /// Writes the airfoil table(s) actually used (with the station radii of a spanwise distribution).
-  void writeAirfoils(std::ostream& out) const;
+  /// The airfoil table(s) actually used: one station for a single airfoil (io/airfoil_files.hpp writes them).
+  const AirfoilDistribution& airfoils() const { return airfoils_; }
   /// Mean induced inflow (area average over the disk).
   double lambda0() const;
   /// Uniform (momentum) inflow only: set λ_i (the steady coupling's secant iteration).

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "rotorsim/core/csv_table.hpp"
+#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_spec.hpp"
 

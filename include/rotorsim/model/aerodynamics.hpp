@@ -5,16 +5,22 @@
 #include <utility>
 #include <vector>
 
+#include "rotorsim/model/airfoil.hpp"
+
 namespace rotorsim {
 
 /// rotor.aero: lifting line.
 struct AeroSpec {
   bool enabled = false;
   std::vector<std::pair<double, double>> chord_m;  // (r_m, chord); one entry: constant
-  enum class Airfoil { Linear, C81, Csv };
+  /// Linear: the parameters below; C81, Csv: the table (`airfoil_table`, a station's `table`) that the case
+  /// reader read from the file (`airfoil_file`, a station's `file`, kept for the record); Table: the table
+  /// filled in code. Nothing below io opens an airfoil file.
+  enum class Airfoil { Linear, C81, Csv, Table };
   Airfoil airfoil = Airfoil::Linear;
   double cl_alpha_per_rad = 5.73, alpha0_rad = 0.0, cd0 = 0.01, cm0 = 0.0;
   std::string airfoil_file;
+  AirfoilData airfoil_table;
   /// `airfoils:` spanwise distribution (instead of `airfoil:`): coefficients blended linearly in r between
   /// the stations, constant outside.
   struct Station {
@@ -22,6 +28,7 @@ struct AeroSpec {
     Airfoil airfoil = Airfoil::Linear;
     double cl_alpha_per_rad = 5.73, alpha0_rad = 0.0, cd0 = 0.01, cm0 = 0.0;
     std::string file;
+    AirfoilData table;
   };
   std::vector<Station> stations;
   double ac_offset_m = 0.0;       // chordwise, positive toward the leading edge

@@ -1,5 +1,5 @@
-// CsvTable: numeric CSV tables with the file positions of every cell, for messages (layer 0; used by the
-// case reader's table files and by the airfoil polars).
+// CsvTable: numeric CSV tables with the file positions of every cell, for messages (io; used by the case
+// reader's table files and by the airfoil polars, io/airfoil_files.hpp).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "rotorsim/core/csv_table.hpp"
+#include "rotorsim/io/csv_table.hpp"
 
 #include <fstream>
 
