@@ -1,0 +1,113 @@
+// rotor.aero (chord, airfoil or airfoils: the C81 tables and CSV polars are read and validated here, so that
+// the AeroSpec carries the tables) and rotor.inflow.
+#include "case_reader_detail.hpp"
+
+#include "rotorsim/io/airfoil_files.hpp"
+
+namespace rotorsim::case_reader_detail {
+
+void Reader::readAero(const MapView& m, RotorSpec& r) const {
+  const double beam_root = r.blade.root_radius_m;
+  if (const Tree* n = m.get("aero")) {
+    const std::string ap = m.at("aero");
+    const MapView am = map(*n, ap,
+                           {"chord_m", "airfoil", "airfoils", "aero_centre_offset_m", "root_cutout_m",
+                            "tip_loss", "gauss_points", "pitch_rate_terms"});
+    AeroSpec& a = r.aero;
+    a.enabled = true;
+    const Tree& ch = am.need("chord_m", "chord_m: a number > 0, or a list [{r_m, chord_m}, ...]");
+    if (ch.kind == Tree::Kind::Seq) {
+      for (std::size_t i = 0; i < ch.items.size(); ++i) {
+        const MapView cm = map(ch.items[i], indexed(am.at("chord_m"), i), {"r_m", "chord_m"});
+        const double rr = number(cm.need("r_m", "r_m"), cm.at("r_m"));
+        const double cc = number(cm.need("chord_m", "chord_m > 0"), cm.at("chord_m"), kPositive);
+        if (!a.chord_m.empty() && rr <= a.chord_m.back().first)
+          fail(*cm.get("r_m"), cm.at("r_m"), "out of range: stations must increase", "increasing r_m");
+        a.chord_m.emplace_back(rr, cc);
+      }
+      if (a.chord_m.empty()) fail(ch, am.at("chord_m"), "empty chord table", "at least one station");
+    } else {
+      a.chord_m.emplace_back(0.0, number(ch, am.at("chord_m"), kPositive));
+    }
+    const auto readAirfoil = [&](const Tree& af, const std::string& ap, AeroSpec::Station& st) {
+      const MapView fm = map(af, ap, {"linear", "c81", "csv", "r_m"});
+      if (const Tree* ln = fm.get("linear")) {
+        const MapView lm = map(*ln, fm.at("linear"), {"cl_alpha_per_rad", "alpha0_deg", "cd0", "cm0"});
+        st.airfoil = AeroSpec::Airfoil::Linear;
+        st.cl_alpha_per_rad = numberOr(lm, "cl_alpha_per_rad", 5.73, kPositive);
+        st.alpha0_rad = numberOr(lm, "alpha0_deg", 0.0) * kDegToRad;
+        st.cd0 = numberOr(lm, "cd0", 0.01, kNonNegative);
+        st.cm0 = numberOr(lm, "cm0", 0.0);
+      } else if (const Tree* cn = fm.get("c81")) {
+        st.airfoil = AeroSpec::Airfoil::C81;
+        st.file = resolveFile(*cn, fm.at("c81"), "a C81 airfoil table");
+        st.table = readC81(st.file).data();  // read and validated here: errors name the file, line and field
+      } else if (const Tree* cs = fm.get("csv")) {
+        st.airfoil = AeroSpec::Airfoil::Csv;
+        st.file = resolveFile(*cs, fm.at("csv"), "a CSV polar (alpha_deg, cl, cd, cm)");
+        st.table = readCsvPolar(st.file).data();
+      } else {
+        fail(af, ap, "no airfoil given", "one of linear, c81, csv");
+      }
+      return fm.get("r_m");
+    };
+    const Tree* one = am.get("airfoil");
+    const Tree* many = am.get("airfoils");
+    if (one && many)
+      fail(am.keyPos("airfoils"), am.at("airfoils"), "give either airfoil or airfoils, not both",
+           "airfoil: {...} for one section, airfoils: [{r_m, ...}, ...] for a spanwise distribution");
+    if (many) {
+      const std::string lp = am.at("airfoils");
+      if (many->kind != Tree::Kind::Seq || many->items.empty())
+        fail(*many, lp, "wrong type: got " + describe(*many), "a list of {r_m, linear | c81 | csv}");
+      for (std::size_t i = 0; i < many->items.size(); ++i) {
+        AeroSpec::Station st;
+        const Tree* rn = readAirfoil(many->items[i], indexed(lp, i), st);
+        if (!rn) fail(many->items[i], indexed(lp, i), "missing required key 'r_m'", "r_m (m) of the station");
+        st.r_m = number(*rn, indexed(lp, i) + ".r_m");
+        if (!a.stations.empty() && st.r_m <= a.stations.back().r_m)
+          fail(*rn, indexed(lp, i) + ".r_m", "out of range: stations must increase", "increasing r_m");
+        a.stations.push_back(st);
+      }
+    } else {
+      AeroSpec::Station st;
+      const Tree& af = am.need("airfoil", "airfoil: {linear: {...}} | {c81: FILE} | {csv: FILE}");
+      if (readAirfoil(af, am.at("airfoil"), st))
+        fail(af, am.at("airfoil"), "r_m belongs to the airfoils list", "airfoil: {linear | c81 | csv}");
+      a.airfoil = st.airfoil;
+      a.cl_alpha_per_rad = st.cl_alpha_per_rad;
+      a.alpha0_rad = st.alpha0_rad;
+      a.cd0 = st.cd0;
+      a.cm0 = st.cm0;
+      a.airfoil_file = st.file;
+      a.airfoil_table = st.table;
+    }
+    a.ac_offset_m = numberOr(am, "aero_centre_offset_m", 0.0);
+    a.root_cutout_m = numberOr(am, "root_cutout_m", beam_root, kNonNegative);
+    a.tip_loss = choiceOr(am, "tip_loss", {"prandtl", "none"}, "none") == "prandtl";
+    if (const Tree* pr = am.get("pitch_rate_terms"))
+      a.pitch_rate_terms = boolean(*pr, am.at("pitch_rate_terms"));
+    if (auto g = optInteger(am, "gauss_points", kAtLeast1)) {
+      if (*g > 5) fail(*am.get("gauss_points"), am.at("gauss_points"), "out of range", "1 to 5");
+      a.gauss_points = static_cast<int>(*g);
+    }
+  }
+}
+
+void Reader::readInflow(const MapView& m, RotorSpec& r) const {
+  if (const Tree* n = m.get("inflow")) {
+    const MapView im = map(*n, m.at("inflow"), {"model", "harmonics", "radial_shapes"});
+    const std::string model =
+        choiceOr(im, "model", {"none", "uniform", "drees", "pitt_peters", "peters_he"}, "uniform");
+    using M = InflowSpec::Model;
+    r.inflow.model = model == "none"          ? M::None
+                     : model == "uniform"     ? M::Uniform
+                     : model == "drees"       ? M::Drees
+                     : model == "pitt_peters" ? M::PittPeters
+                                              : M::PetersHe;
+    if (auto h = optInteger(im, "harmonics", kAtLeast1)) r.inflow.harmonics = static_cast<int>(*h);
+    if (auto h = optInteger(im, "radial_shapes", kAtLeast1)) r.inflow.radial_shapes = static_cast<int>(*h);
+  }
+}
+
+}  // namespace rotorsim::case_reader_detail
