@@ -1,6 +1,6 @@
 // Airfoil tables: the linear model, bilinear evaluation with the flat-plate fallback and the spanwise
-// distribution. Formulas and choices: include/rotorsim/aero/airfoil_table.hpp. The C81 / CSV polar readers and
-// the table writer are io's (src/io/airfoil_files.cpp).
+// distribution. Formulas and choices: include/rotorsim/aero/airfoil_table.hpp. The C81 / CSV polar readers
+// and the table writer are io's (src/io/airfoil_files.cpp).
 #include "rotorsim/aero/airfoil_table.hpp"
 
 #include <algorithm>
@@ -74,8 +74,8 @@ Bracket bracketClamped(const std::vector<double>& x, double v) {
 }
 
 // Bilinear value, d/dalpha, d/dMach of grid g at a (inside its alpha range) with Mach bracket bm.
-void tableValue(const AirfoilTable::Grid& g, const std::vector<double>& alpha_rad, double a, const Bracket& bm,
-                double out[3]) {
+void tableValue(const AirfoilTable::Grid& g, const std::vector<double>& alpha_rad, double a,
+                const Bracket& bm, double out[3]) {
   const Bracket ba = bracketAlpha(alpha_rad, a);
   if (g.machCount() == 1) {
     const double f0 = g.at(ba.k, 0), f1 = g.at(ba.k + 1, 0);

@@ -65,7 +65,8 @@ RotorAerodynamics::RotorAerodynamics(const RotorSpec& rotor, const FlightSpec& f
     return std::make_shared<const AirfoilTable>(AirfoilTable::fromData(table));
   };
   if (as.stations.empty()) {
-    airfoils_.add(0.0, make(as.airfoil, as.cl_alpha_per_rad, as.alpha0_rad, as.cd0, as.cm0, as.airfoil_table));
+    airfoils_.add(0.0,
+                  make(as.airfoil, as.cl_alpha_per_rad, as.alpha0_rad, as.cd0, as.cm0, as.airfoil_table));
   } else {
     for (const auto& st : as.stations)
       airfoils_.add(st.r_m, make(st.airfoil, st.cl_alpha_per_rad, st.alpha0_rad, st.cd0, st.cm0, st.table));

@@ -529,7 +529,6 @@ void writeTable(std::ostream& out, const AirfoilTable& t) {
     }
 }
 
-
 void writeAirfoils(std::ostream& out, const AirfoilDistribution& airfoils) {
   for (std::size_t k = 0; k < airfoils.size(); ++k) {
     if (airfoils.size() > 1) out << "# station r_m = " << airfoils.radius(k) << "\n";

@@ -34,7 +34,8 @@ inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 inline constexpr double kRpmToRadS = 2.0 * std::numbers::pi / 60.0;
 inline constexpr double kRigidShear = kRigidShearStiffness;
 inline constexpr int kMaxElements = 100000;
-inline constexpr double kPositionTol = 1.0e-9;  // relative (to max(1 m, tip radius)) tolerance on radial stations
+inline constexpr double kPositionTol =
+    1.0e-9;  // relative (to max(1 m, tip radius)) tolerance on radial stations
 
 // A range check on a number: predicate and what the message says was expected.
 struct Check {

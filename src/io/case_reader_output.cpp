@@ -1,7 +1,6 @@
 // output: output step, harmonics, span stations.
 #include "case_reader_detail.hpp"
 
-
 namespace rotorsim::case_reader_detail {
 
 void Reader::readOutput(const MapView& top, const BeamRange& beam, CaseSpec& c) const {

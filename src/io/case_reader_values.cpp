@@ -19,7 +19,7 @@ const Tree& MapView::need(const std::string& k, const std::string& expected) con
 /// A mapping with its keys checked: unknown keys (with a did-you-mean hint) and keys of later versions are
 /// errors. An empty value counts as an empty mapping.
 MapView Reader::map(const Tree& t, const std::string& path, const std::vector<std::string>& allowed,
-            const std::vector<Unsupported>& unsupported) const {
+                    const std::vector<Unsupported>& unsupported) const {
   if (t.kind != Tree::Kind::Map && t.kind != Tree::Kind::Null)
     fail(t, path.empty() ? std::string() : path, "wrong type: got " + describe(t),
          "a mapping (key: value lines)");
@@ -35,8 +35,7 @@ MapView Reader::map(const Tree& t, const std::string& path, const std::vector<st
 }
 
 void Reader::unknownKey(const Tree::Key& key, const std::string& kpath,
-                             const std::vector<std::string>& allowed,
-                             const std::string& context) const {
+                        const std::vector<std::string>& allowed, const std::string& context) const {
   const std::string hint = suggest(key.name, allowed);
   std::string msg = "unknown key '" + key.name + "'" + context;
   if (!hint.empty()) {
@@ -46,8 +45,7 @@ void Reader::unknownKey(const Tree::Key& key, const std::string& kpath,
 }
 
 double Reader::number(const Tree& t, const std::string& path, const Check& chk) const {
-  if (t.kind != Tree::Kind::Scalar || t.quoted)
-    fail(t, path, "wrong type: got " + describe(t), chk.expected);
+  if (t.kind != Tree::Kind::Scalar || t.quoted) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   const auto v = parseDouble(t.text);
   if (!v) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   if (!chk.ok(*v)) fail(t, path, "out of range: " + t.text, chk.expected);
@@ -55,8 +53,7 @@ double Reader::number(const Tree& t, const std::string& path, const Check& chk) 
 }
 
 long long Reader::integer(const Tree& t, const std::string& path, const ICheck& chk) const {
-  if (t.kind != Tree::Kind::Scalar || t.quoted)
-    fail(t, path, "wrong type: got " + describe(t), chk.expected);
+  if (t.kind != Tree::Kind::Scalar || t.quoted) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   const auto v = parseInteger(t.text);
   if (!v) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   if (!chk.ok(*v)) fail(t, path, "out of range: " + t.text, chk.expected);
@@ -76,7 +73,8 @@ std::string Reader::string(const Tree& t, const std::string& path, const std::st
   return t.text;
 }
 
-std::string Reader::choice(const Tree& t, const std::string& path, const std::vector<std::string>& options) const {
+std::string Reader::choice(const Tree& t, const std::string& path,
+                           const std::vector<std::string>& options) const {
   const std::string expected = "one of: " + joinList(options);
   if (t.kind != Tree::Kind::Scalar) fail(t, path, "wrong type: got " + describe(t), expected);
   if (std::find(options.begin(), options.end(), t.text) != options.end()) return t.text;
@@ -97,7 +95,7 @@ const Tree& Reader::list(const Tree& t, const std::string& path, const std::stri
 }
 
 std::vector<double> Reader::numbers(const Tree& t, const std::string& path, std::size_t n,
-                            const Check& chk) const {
+                                    const Check& chk) const {
   const std::string expected = "a list of " + std::to_string(n) + " numbers";
   if (t.kind != Tree::Kind::Seq) fail(t, path, "wrong type: got " + describe(t), expected);
   if (t.items.size() != n)
@@ -110,8 +108,7 @@ std::vector<double> Reader::numbers(const Tree& t, const std::string& path, std:
 Matrix6d Reader::matrix6(const Tree& t, const std::string& path) const {
   const std::string expected = "6 rows of 6 numbers: [[a11, ..., a16], ..., [a61, ..., a66]]";
   if (t.kind != Tree::Kind::Seq) fail(t, path, "wrong type: got " + describe(t), expected);
-  if (t.items.size() != 6)
-    fail(t, path, "wrong number of rows: " + std::to_string(t.items.size()), expected);
+  if (t.items.size() != 6) fail(t, path, "wrong number of rows: " + std::to_string(t.items.size()), expected);
   Matrix6d m;
   for (int i = 0; i < 6; ++i) {
     const auto row =
@@ -132,7 +129,8 @@ double Reader::numberOr(const MapView& m, const std::string& k, double def, cons
   return optNumber(m, k, chk).value_or(def);
 }
 
-double Reader::needNumber(const MapView& m, const std::string& k, const Check& chk, const std::string& what) const {
+double Reader::needNumber(const MapView& m, const std::string& k, const Check& chk,
+                          const std::string& what) const {
   return number(m.need(k, what), m.at(k), chk);
 }
 
@@ -143,7 +141,7 @@ std::optional<long long> Reader::optInteger(const MapView& m, const std::string&
 }
 
 std::string Reader::choiceOr(const MapView& m, const std::string& k, const std::vector<std::string>& options,
-                     const std::string& def) const {
+                             const std::string& def) const {
   const Tree* t = m.get(k);
   return t ? choice(*t, m.at(k), options) : def;
 }
@@ -167,7 +165,7 @@ std::string Reader::resolveFile(const Tree& t, const std::string& path, const st
 
 /// Reads a CSV table named by the key `path`, with the allowed and required columns.
 CsvTable Reader::table(const Tree& t, const std::string& path, const std::vector<std::string>& allowed,
-               const std::vector<std::string>& required) const {
+                       const std::vector<std::string>& required) const {
   const std::string file = resolveFile(t, path, "table file");
   CsvTable tab = readCsvTable(file);
   for (std::size_t j = 0; j < tab.columns.size(); ++j) {
@@ -175,8 +173,7 @@ CsvTable Reader::table(const Tree& t, const std::string& path, const std::vector
     if (std::find(allowed.begin(), allowed.end(), c) != allowed.end()) continue;
     const std::string hint = suggest(c, allowed);
     throw InputError(tab.file, tab.header_line, tab.column_cols[j], c,
-                     "unknown column '" + c + "'" +
-                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                     "unknown column '" + c + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                          " in the table named by " + path,
                      "columns among: " + joinList(allowed));
   }

@@ -118,10 +118,10 @@ Tree fromYaml(const YAML::Node& n, bool from_set, const std::string& path, const
         key.name = kv.first.Scalar();
         const std::string kpath = join(path, key.name);
         if (const Tree::Key* prev = t.findKey(key.name))
-          fail(file, key.pos, kpath,
-               "duplicate key '" + key.name + "' (first given at line " + std::to_string(prev->pos.line) +
-                   ")",
-               "each key once per mapping");
+          fail(
+              file, key.pos, kpath,
+              "duplicate key '" + key.name + "' (first given at line " + std::to_string(prev->pos.line) + ")",
+              "each key once per mapping");
         Tree value = fromYaml(kv.second, from_set, kpath, file);
         if (value.kind == Tree::Kind::Null) value.pos = key.pos;  // yaml-cpp marks an empty value oddly
         t.keys.push_back(std::move(key));
@@ -150,8 +150,7 @@ Tree parseYaml(const std::string& text, const std::string& file) {
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
     const int col = e.mark.column >= 0 ? e.mark.column + 1 : 0;
-    throw InputError(file, line, col, "", "YAML syntax error: " + e.msg,
-                     "valid YAML (indent with spaces)");
+    throw InputError(file, line, col, "", "YAML syntax error: " + e.msg, "valid YAML (indent with spaces)");
   }
 }
 void applyOverride(Tree& root, const std::string& spec) {
@@ -208,8 +207,8 @@ void applyOverride(Tree& root, const std::string& spec) {
       }
       if (cur->kind != Tree::Kind::Map)
         throw InputError("--set", 0, 0, path,
-                         "cannot set '" + s.key + "': '" + (sofar.empty() ? "(top level)" : sofar) +
-                             "' is " + describe(*cur) + ", not a mapping");
+                         "cannot set '" + s.key + "': '" + (sofar.empty() ? "(top level)" : sofar) + "' is " +
+                             describe(*cur) + ", not a mapping");
       sofar = join(sofar, s.key);
       std::size_t k = 0;
       while (k < cur->keys.size() && cur->keys[k].name != s.key) ++k;

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/run_case.hpp"
 #include "support/output_files.hpp"
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "rotorsim/aero/airfoil_table.hpp"
-#include "rotorsim/io/airfoil_files.hpp"
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/io/airfoil_files.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR
 #error "ROTORSIM_SOURCE_DIR must name the project's source directory"
@@ -600,4 +600,38 @@ TEST_CASE("AirfoilTable::fromGrids validates its grids", "[unit]") {
   bad.mach = {0.5, 0.2};
   bad.values = {0, 0, 0, 0, 0, 0};
   CHECK_THROWS_AS(AirfoilTable::fromGrids("bad", g, g, bad), std::invalid_argument);
+}
+
+TEST_CASE("AirfoilTable::fromData: the model's airfoil values, read from a file or filled in code",
+          "[unit]") {
+  // A table read by io carries its data; built again from that value (as RotorAerodynamics does from the
+  // AeroSpec), it is the same interpolant.
+  const AirfoilTable c81 = readC81(fixture("synthetic_0012.c81"));
+  const AirfoilTable again = AirfoilTable::fromData(c81.data());
+  CHECK(again.kind() == AirfoilTable::Kind::C81);
+  CHECK(again.name() == c81.name());
+  CHECK(again.source() == c81.source());
+  for (double a = -179.5; a < 180.0; a += 7.25) {
+    const auto x = c81.sample(deg(a), 0.45), y = again.sample(deg(a), 0.45);
+    CHECK(x.value.cl == y.value.cl);
+    CHECK(x.value.cd == y.value.cd);
+    CHECK(x.d_dalpha.cm == y.d_dalpha.cm);
+  }
+  // Filled in code, without any file: a Mach-independent polar and the linear model.
+  AirfoilData d;
+  d.name = "in code";
+  d.cl.alpha_deg = d.cd.alpha_deg = d.cm.alpha_deg = {-10.0, 0.0, 10.0};
+  d.cl.values = {-1.0, 0.0, 1.0};
+  d.cd.values = {0.02, 0.01, 0.02};
+  d.cm.values = {0.0, 0.0, 0.0};
+  const AirfoilTable t = AirfoilTable::fromData(d);
+  CHECK(t.kind() == AirfoilTable::Kind::Grids);
+  CHECK(t.usesFlatPlateFallback());
+  CHECK(t.eval(deg(5.0), 0.3).cl == Approx(0.5).epsilon(1e-14));
+  AirfoilData lin;
+  lin.kind = AirfoilData::Kind::Linear;
+  lin.linear = {5.73, 0.0, 0.01, 0.0};
+  CHECK(AirfoilTable::fromData(lin).eval(0.1, 0.0).cl == Approx(0.573).epsilon(1e-14));
+  d.cd.values.pop_back();
+  CHECK_THROWS_AS(AirfoilTable::fromData(d), std::invalid_argument);
 }

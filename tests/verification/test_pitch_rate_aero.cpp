@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "rotorsim/aero/lifting_line_section.hpp"
-#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/run_case.hpp"
 
 #ifndef ROTORSIM_TEST_OUTPUT_DIR

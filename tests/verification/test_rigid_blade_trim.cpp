@@ -35,8 +35,8 @@
 
 #include "output_files.hpp"
 #include "rigid_flap_reference.hpp"
-#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/run_case.hpp"
 
 using namespace rotorsim;

@@ -1,12 +1,12 @@
 // Reading a case file (docs/case-format.md) into the resolved CaseSpec, and the small CSV table reader used
-// for the table files a case refers to. The only part of rotorsim that sees yaml-cpp is src/case_reader.cpp.
+// for the table files a case refers to. yaml-cpp is seen by src/io/yaml_tree.cpp only.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_spec.hpp"
+#include "rotorsim/io/csv_table.hpp"
 
 namespace rotorsim {
 

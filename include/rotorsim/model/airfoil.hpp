@@ -29,8 +29,8 @@ struct LinearAirfoilModel {
 struct AirfoilData {
   enum class Kind { C81, CsvPolar, Linear, Grids };
   Kind kind = Kind::Grids;
-  std::string name;    // C81 title (trimmed), CSV file stem, "linear", or free-form
-  std::string source;  // the file path for C81 / CSV, empty or a free-form note otherwise
+  std::string name;           // C81 title (trimmed), CSV file stem, "linear", or free-form
+  std::string source;         // the file path for C81 / CSV, empty or a free-form note otherwise
   AirfoilGrid cl, cd, cm;     // empty for Kind::Linear
   LinearAirfoilModel linear;  // Kind::Linear only
 };
