@@ -84,6 +84,36 @@ std::string timeFunction(const TimeFunction& f) {
 
 const char* frameName(LoadFrame f) { return f == LoadFrame::A ? "a" : "B"; }
 
+const char* boolName(bool b) { return b ? "true" : "false"; }
+
+// The case file's names of the model's choices (docs/case-format.md).
+const char* hingeName(HingeSpec::Type t) {
+  return t == HingeSpec::Type::Flap ? "flap" : t == HingeSpec::Type::Lag ? "lag" : "pitch";
+}
+
+const char* airfoilName(AeroSpec::Airfoil a) {
+  return a == AeroSpec::Airfoil::Linear ? "linear" : a == AeroSpec::Airfoil::C81 ? "c81" : "csv";
+}
+
+const char* inflowName(InflowSpec::Model m) {
+  switch (m) {
+    case InflowSpec::Model::None: return "none";
+    case InflowSpec::Model::Uniform: return "uniform";
+    case InflowSpec::Model::Drees: return "drees";
+    case InflowSpec::Model::PittPeters: return "pitt_peters";
+    case InflowSpec::Model::PetersHe: return "peters_he";
+  }
+  return "uniform";
+}
+
+// One airfoil (the single `airfoil` or a station of `airfoils`) as a flow mapping, every field.
+std::string airfoil(AeroSpec::Airfoil type, double cl_alpha_per_rad, double alpha0_rad, double cd0,
+                    double cm0, const std::string& file) {
+  return std::string("type: ") + airfoilName(type) + ", cl_alpha_per_rad: " + yamlDouble(cl_alpha_per_rad) +
+         ", alpha0_rad: " + yamlDouble(alpha0_rad) + ", cd0: " + yamlDouble(cd0) +
+         ", cm0: " + yamlDouble(cm0) + ", file: " + quoted(file);
+}
+
 class Out {
 public:
   Out(std::ostream& os, int base) : os_(os), base_(base) {}
@@ -115,27 +145,22 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
                                      : a.type == AnalysisSpec::Type::Modes     ? "modes"
                                      : a.type == AnalysisSpec::Type::Periodic  ? "periodic"
                                                                                : "trim"));
-  const bool periodic = a.type == AnalysisSpec::Type::Periodic || a.type == AnalysisSpec::Type::Trim;
-  if (periodic) {
-    const PeriodicSpec& p = a.periodic;
-    o.line(1, "steps_per_rev: " + std::to_string(a.steps_per_rev));
-    o.line(1, "periodic: {tol_state: " + yamlDouble(p.tol_state) + ", tol_CT_over_sigma: " +
-                  yamlDouble(p.tol_CT_over_sigma) + ", tol_beta_rad: " + yamlDouble(p.tol_beta_rad) +
-                  ", min_revolutions: " + std::to_string(p.min_revolutions) +
-                  ", max_revolutions: " + std::to_string(p.max_revolutions) +
-                  "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
-  }
-  if (a.type == AnalysisSpec::Type::Modes) {
-    std::string sweep;
-    for (double w : a.modes.omega_sweep_rad_s) sweep += (sweep.empty() ? "" : ", ") + yamlDouble(w);
-    o.line(1, "modes: {count: " + std::to_string(a.modes.count) + ", omega_sweep_rad_s: [" + sweep + "]}");
-  }
+  // Every setting is echoed whatever the type (those of other types hold their defaults and are unused).
+  const PeriodicSpec& p = a.periodic;
+  o.line(1, "steps_per_rev: " + std::to_string(a.steps_per_rev));
+  o.line(1, "periodic: {tol_state: " + yamlDouble(p.tol_state) + ", tol_CT_over_sigma: " +
+                yamlDouble(p.tol_CT_over_sigma) + ", tol_beta_rad: " + yamlDouble(p.tol_beta_rad) +
+                ", min_revolutions: " + std::to_string(p.min_revolutions) +
+                ", max_revolutions: " + std::to_string(p.max_revolutions) + ", tol_CT_over_sigma_given: " +
+                boolName(p.tol_CT_over_sigma_given) + ", tol_beta_given: " + boolName(p.tol_beta_given) +
+                "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
+  o.line(1, "modes: {count: " + std::to_string(a.modes.count) +
+                ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) + "}");
   o.line(1, std::string("integrator: ") + (a.integrator == AnalysisSpec::Integrator::Ida ? "ida" : "bdf2"));
-  if (a.integrator == AnalysisSpec::Integrator::Ida)
-    o.line(1, "ida: {rtol: " + yamlDouble(a.ida.rtol) + ", atol: " + yamlDouble(a.ida.atol) +
-                  ", max_order: " + std::to_string(a.ida.max_order) +
-                  ", linear: " + (a.ida.linear == IdaSpec::Linear::Project ? "project" : "sundials_klu") +
-                  ", calc_ic: " + (a.ida.calc_ic ? "true" : "false") + "}");
+  o.line(1, "ida: {rtol: " + yamlDouble(a.ida.rtol) + ", atol: " + yamlDouble(a.ida.atol) +
+                ", max_order: " + std::to_string(a.ida.max_order) +
+                ", linear: " + (a.ida.linear == IdaSpec::Linear::Project ? "project" : "sundials_klu") +
+                ", calc_ic: " + boolName(a.ida.calc_ic) + "}");
   o.line(1, "dt_s: " + yamlDouble(a.dt_s));
   o.line(1, "t_end_s: " + yamlDouble(a.t_end_s));
   o.line(1, "newton: {tol: " + yamlDouble(a.newton.tol) + ", max_iter: " + std::to_string(a.newton.max_iter) +
@@ -156,7 +181,63 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(1, "omega_rad_s: " + yamlDouble(r.omega_rad_s));
   o.line(1, std::string("rotation: ") + (r.clockwise ? "cw" : "ccw"));
   o.line(1, "spin_up: " + timeFunction(r.omega_time_function));
-  o.line(1, "root: {type: clamped}");
+  o.line(1, "radius_m: " + yamlDouble(r.radius_m));
+  o.line(1, "root:");
+  o.line(2, std::string("type: ") + (r.root == RotorSpec::Root::Articulated ? "articulated" : "clamped"));
+  o.line(2, "precone_rad: " + yamlDouble(r.precone_rad));
+  if (r.hinges.empty()) {
+    o.line(2, "hinges: []");
+  } else {
+    o.line(2, "hinges:");
+    for (const auto& h : r.hinges)
+      o.line(3, std::string("- {type: ") + hingeName(h.type) + ", radius_m: " + yamlDouble(h.radius_m) +
+                    ", spring_Nm_per_rad: " + yamlDouble(h.spring_Nm_per_rad) + ", damper_Nms_per_rad: " +
+                    yamlDouble(h.damper_Nms_per_rad) + ", delta3_rad: " + yamlDouble(h.delta3_rad) + "}");
+  }
+  const ControlSpec& ct = r.control;
+  o.line(1, "control:");
+  o.line(2, std::string("enabled: ") + boolName(ct.enabled));
+  o.line(2, "pitch_horn: {attach_m: " + flow(ct.horn_attach_m) + "}");
+  o.line(2, "pitch_link: {stiffness_N_m: " + yamlDouble(ct.link_stiffness_N_m) + ", damping_Ns_m: " +
+                yamlDouble(ct.link_damping_Ns_m) + ", lower_end_m: " + flow(ct.link_lower_end_m) +
+                ", length_m: " + yamlDouble(ct.link_length_m) +
+                "}  # length_m < 0: |P - C| at zero controls (unstressed)");
+  o.line(2, "swashplate: {phase_rad: " + yamlDouble(ct.swashplate_phase_rad) +
+                ", height_m: " + yamlDouble(ct.height_m) + ", tilt_cos_rad: " + yamlDouble(ct.tilt_cos_rad) +
+                ", tilt_sin_rad: " + yamlDouble(ct.tilt_sin_rad) + "}");
+  o.line(2, std::string("mode: ") + (ct.mode == ControlSpec::Mode::Swashplate ? "swashplate" : "controls") +
+                "  # controls: driven by controls; swashplate: by its height and tilts");
+  o.line(2, "controls: {collective_rad: " + yamlDouble(ct.collective_rad) + ", cyclic_cos_rad: " +
+                yamlDouble(ct.cyclic_cos_rad) + ", cyclic_sin_rad: " + yamlDouble(ct.cyclic_sin_rad) + "}");
+  const AeroSpec& ae = r.aero;
+  o.line(1, "aero:");
+  o.line(2, std::string("enabled: ") + boolName(ae.enabled));
+  if (ae.chord_m.empty()) {
+    o.line(2, "chord_m: []");
+  } else {
+    o.line(2, "chord_m:  # linear in r_m between the stations, held at the ends");
+    for (const auto& [rr, cc] : ae.chord_m)
+      o.line(3, "- {r_m: " + yamlDouble(rr) + ", chord_m: " + yamlDouble(cc) + "}");
+  }
+  o.line(2, "airfoil: {" +
+                airfoil(ae.airfoil, ae.cl_alpha_per_rad, ae.alpha0_rad, ae.cd0, ae.cm0, ae.airfoil_file) +
+                "}");
+  if (ae.stations.empty()) {
+    o.line(2, "airfoils: []");
+  } else {
+    o.line(2, "airfoils:  # instead of airfoil: blended linearly in r_m between the stations");
+    for (const auto& st : ae.stations)
+      o.line(3, "- {r_m: " + yamlDouble(st.r_m) + ", " +
+                    airfoil(st.airfoil, st.cl_alpha_per_rad, st.alpha0_rad, st.cd0, st.cm0, st.file) + "}");
+  }
+  o.line(2, "aero_centre_offset_m: " + yamlDouble(ae.ac_offset_m));
+  o.line(2, "root_cutout_m: " + yamlDouble(ae.root_cutout_m));
+  o.line(2, std::string("tip_loss: ") + (ae.tip_loss ? "prandtl" : "none"));
+  o.line(2, "gauss_points: " + std::to_string(ae.gauss_points));
+  o.line(2, std::string("pitch_rate_terms: ") + boolName(ae.pitch_rate_terms));
+  o.line(1, std::string("inflow: {model: ") + inflowName(r.inflow.model) +
+                ", harmonics: " + std::to_string(r.inflow.harmonics) +
+                ", radial_shapes: " + std::to_string(r.inflow.radial_shapes) + "}");
   const BladeSpec& b = r.blade;
   o.line(1, "blade:");
   o.line(2, "root_radius_m: " + yamlDouble(b.root_radius_m));
@@ -218,12 +299,20 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
     }
   }
 
-  if (a.type == AnalysisSpec::Type::Trim) {
+  const FlightSpec& fl = c.flight;
+  o.line(0, "flight:");
+  o.line(1, "air_density_kg_m3: " + yamlDouble(fl.air_density_kg_m3));
+  o.line(1, "speed_of_sound_m_s: " + yamlDouble(fl.speed_of_sound_m_s));
+  o.line(1, "advance_ratio: " + yamlDouble(fl.advance_ratio));
+  o.line(1, "shaft_angle_rad: " + yamlDouble(fl.shaft_angle_rad));
+  o.line(1, "climb_inflow_ratio: " + yamlDouble(fl.climb_inflow_ratio));
+
+  {  // every type: without analysis.type trim, no targets and the defaults
     const TrimSpec& t = c.trim;
     static const char* tn[3] = {"CT_over_sigma", "beta_1c_rad", "beta_1s_rad"};
     static const char* cn[6] = {"collective", "cyclic_cos", "cyclic_sin", "height", "tilt_cos", "tilt_sin"};
     o.line(0, "trim:");
-    o.line(1, "targets:");
+    o.line(1, t.targets.empty() ? "targets: {}" : "targets:");
     for (std::size_t i = 0; i < t.targets.size(); ++i)
       o.line(2, std::string(tn[static_cast<int>(t.targets[i])]) + ": " + yamlDouble(t.target_values[i]));
     std::string cl;
