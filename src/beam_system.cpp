@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unsupported/Eigen/AutoDiff>
+
+#include "rotorsim/assembly/root_components.hpp"
 
 namespace rotorsim {
 
@@ -100,13 +101,13 @@ BeamSystem::BeamSystem(BeamModel model, double omega_rad_s, TimeFunction omega_f
     }
     placed_.push_back(p);
   }
+  buildLayout();
   buildPattern();
-  buildScales();
 }
 
 void BeamSystem::buildPattern() {
   const int n = model_.n;
-  jac_.reset(6 * n + 4 + (root_ ? 2 : 0));
+  jac_.resize(map_.size());
   for (int i = 0; i < n; ++i)
     for (int row = 0; row < kRows; ++row)
       for (int col = 0; col < kCols; ++col)
@@ -117,29 +118,9 @@ void BeamSystem::buildPattern() {
   jac_.declare(6 * n + 3, 6 * n + 3);
   jac_.declare(6 * n + 0, 6 * n + 3);  // follower tip force/moment depend on θ̂
   jac_.declare(6 * n + 1, 6 * n + 3);
-  const int hub = 6 * n + 4, link = 6 * n + 5;
-  if (root_) {
-    for (auto [rg, cg] : {std::pair{2, hub},
-                          {3, hub},
-                          {hub, 0},
-                          {hub, 1},
-                          {hub, hub},
-                          {hub, link},
-                          {link, hub},
-                          {link, link}})
-      jac_.declare(rg, cg);
-  }
+  for (const auto& c : components_) c->declarePattern(jac_);
   jac_.finalize();
-  if (root_) {
-    h_pos_hub_ = jac_.handle(2, hub);
-    h_rot_hub_ = jac_.handle(3, hub);
-    h_hub_F_ = jac_.handle(hub, 0);
-    h_hub_M_ = jac_.handle(hub, 1);
-    h_hub_hub_ = jac_.handle(hub, hub);
-    h_hub_link_ = jac_.handle(hub, link);
-    h_link_hub_ = jac_.handle(link, hub);
-    h_link_link_ = jac_.handle(link, link);
-  }
+  for (const auto& c : components_) c->bindHandles(jac_);
   eh_.resize(n);
   for (int i = 0; i < n; ++i)
     for (int row = 0; row < kRows; ++row)
@@ -154,7 +135,7 @@ void BeamSystem::buildPattern() {
   h_tip_follow_m_ = jac_.handle(6 * n + 1, 6 * n + 3);
 }
 
-void BeamSystem::buildScales() {
+void BeamSystem::buildLayout() {
   const int n = model_.n;
   const double L = model_.length;
   const double mu = std::max(model_.max_mass_per_length, 1e-12);
@@ -172,44 +153,77 @@ void BeamSystem::buildScales() {
   for (const auto& e : model_.el)
     i_max = std::max(i_max, e.Mass.bottomRightCorner<3, 3>().diagonal().maxCoeff());
   const double p_ref = mu * v_ref, h_ref = std::max(i_max * v_ref / L, 1e-300);
-  row_scale_.resize(size());
-  col_scale_.resize(size());
-  diff_mask_.setZero(size());
+
+  // The beam core's slices: F̂, M̂, elements, û, θ̂ (elementState() etc. assume this order).
+  auto named = [](const std::string& prefix) {
+    std::vector<std::string> v;
+    for (int k = 1; k <= 3; ++k) v.push_back(prefix + std::to_string(k));
+    return v;
+  };
+  map_.add("root force", 3, named("root force F"));
+  map_.add("root moment", 3, named("root moment M"));
+  static const char* groups[6] = {"u", "theta", "F", "M", "P", "H"};
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::string> v;
+    for (int g = 0; g < 6; ++g)
+      for (int k = 1; k <= 3; ++k)
+        v.push_back("element " + std::to_string(i + 1) + " " + groups[g] + std::to_string(k));
+    map_.add("element " + std::to_string(i + 1), 18, v);
+  }
+  tip_ = map_.add("tip displacement", 3, named("tip displacement u"));
+  map_.add("tip rotation", 3, named("tip rotation theta"));
+
+  // Equations of the beam core: node j (force, moment, position, rotation), element j (f_P, f_H).
+  Eigen::VectorXd& rs = map_.rowScale();
+  Eigen::VectorXd& cs = map_.colScale();
+  Eigen::VectorXd& dm = map_.differentialMask();
   for (int j = 0; j <= n; ++j) {
-    row_scale_.segment<3>(3 * (6 * j + 0)).setConstant(f_ref);
-    row_scale_.segment<3>(3 * (6 * j + 1)).setConstant(f_ref * L);
-    row_scale_.segment<3>(3 * (6 * j + 2)).setConstant(L);
-    row_scale_.segment<3>(3 * (6 * j + 3)).setConstant(1.0);
+    rs.segment<3>(3 * (6 * j + 0)).setConstant(f_ref);
+    rs.segment<3>(3 * (6 * j + 1)).setConstant(f_ref * L);
+    rs.segment<3>(3 * (6 * j + 2)).setConstant(L);
+    rs.segment<3>(3 * (6 * j + 3)).setConstant(1.0);
     if (j < n) {
-      row_scale_.segment<3>(3 * (6 * j + 4)).setConstant(v_ref);
-      row_scale_.segment<3>(3 * (6 * j + 5)).setConstant(v_ref / L);
+      rs.segment<3>(3 * (6 * j + 4)).setConstant(v_ref);
+      rs.segment<3>(3 * (6 * j + 5)).setConstant(v_ref / L);
     }
   }
-  col_scale_.segment<3>(rootForce()).setConstant(f_ref);
-  col_scale_.segment<3>(rootMoment()).setConstant(f_ref * L);
+  cs.segment<3>(rootForce()).setConstant(f_ref);
+  cs.segment<3>(rootMoment()).setConstant(f_ref * L);
   const double gs[6] = {L, 1.0, f_ref, f_ref * L, p_ref, h_ref};
   for (int i = 0; i < n; ++i)
     for (int g = 0; g < 6; ++g) {
-      col_scale_.segment<3>(elementState(i, g)).setConstant(gs[g]);
-      if (g == 0 || g == 1 || g == 4 || g == 5) diff_mask_.segment<3>(elementState(i, g)).setOnes();
+      cs.segment<3>(elementState(i, g)).setConstant(gs[g]);
+      if (g == 0 || g == 1 || g == 4 || g == 5) dm.segment<3>(elementState(i, g)).setOnes();
+      // the momenta of shear-rigid beams behave like index-2 variables: u, θ only in the error test
+      if (g == 0 || g == 1) map_.errorControlMask().segment<3>(elementState(i, g)).setOnes();
     }
-  col_scale_.segment<3>(tipDisplacement()).setConstant(L);
-  col_scale_.segment<3>(tipRotation()).setConstant(1.0);
-  if (root_) {
-    row_scale_.segment<3>(hingeAngles()).setConstant(f_ref * L);
-    row_scale_.segment<3>(linkTension()).setConstant(f_ref);
-    col_scale_.segment<3>(hingeAngles()).setConstant(1.0);
-    col_scale_.segment<3>(linkTension()).setConstant(f_ref);
-    for (int k = 0; k < root_->n_hinges; ++k) {
-      const bool damped = root_->hinges[static_cast<std::size_t>(k)].damper != 0.0 ||
-                          (root_->has_link && root_->c_pl != 0.0 && k + 1 <= root_->horn_body);
-      diff_mask_(hingeAngles() + k) = damped ? 1.0 : 0.0;
+  cs.segment<3>(tipDisplacement()).setConstant(L);
+  cs.segment<3>(tipRotation()).setConstant(1.0);
+
+  // The root components.
+  BladeRootPorts ports;
+  ports.root_force = rootForce();
+  ports.root_moment = rootMoment();
+  ports.root_position_row = 3 * 2;
+  ports.root_rotation_row = 3 * 3;
+  const ComponentScales sc{f_ref, L};
+  if (!root_) {
+    components_.push_back(std::make_unique<ClampComponent>(ports));
+  } else {
+    auto hinge = std::make_unique<HingeChainComponent>(*root_, ports, port_);
+    hinge->layout(map_, sc);
+    hinges_ = hinge->offset();
+    if (root_->has_link) {
+      hinge->setLinkOffset(map_.size());  // the link's slice comes next
+      auto link = std::make_unique<PitchLinkComponent>(*root_, *hinge, port_);
+      link->layout(map_, sc);
+      link_ = link->offset();
+      hinge->setLinkOffset(link_);
+      components_.push_back(std::move(hinge));
+      components_.push_back(std::move(link));
+    } else {
+      components_.push_back(std::move(hinge));
     }
-  }
-  error_mask_ = diff_mask_;
-  for (int i = 0; i < n; ++i) {
-    error_mask_.segment<3>(elementState(i, 4)).setZero();  // P
-    error_mask_.segment<3>(elementState(i, 5)).setZero();  // H
   }
 }
 
@@ -274,10 +288,16 @@ void BeamSystem::evaluate(double t, const Eigen::VectorXd& x, const Eigen::Vecto
   // articulated: the hinge chain gives them (evaluateRoot).
   rowAt(0) += x.segment<3>(rootForce());
   rowAt(1) += x.segment<3>(rootMoment());
-  if (root_)
-    evaluateRoot(t, x, xdot, c, r, want_jacobian);
-  else
-    rowAt(3) += rel_[0];
+  {
+    ComponentContext ctx;
+    ctx.t = t;
+    ctx.omega = om;
+    ctx.psi = bladeAzimuth(t);
+    ctx.c = c;
+    ctx.rel_root = rel_[0];
+    ctx.want_jacobian = want_jacobian;
+    for (const auto& comp : components_) comp->evaluate(ctx, x, xdot, r, jac_);
+  }
   // Tip: free end, û and θ̂ unknown.
   rowAt(6 * n + 2) -= x.segment<3>(tipDisplacement());
   rowAt(6 * n + 3) -= x.segment<3>(tipRotation());
@@ -378,73 +398,31 @@ void BeamSystem::evaluate(double t, const Eigen::VectorXd& x, const Eigen::Vecto
   }
 }
 
-void BeamSystem::evaluateRoot(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double c,
-                              Eigen::VectorXd& r, bool want_jacobian) {
-  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 10, 1>>;  // q (3), T, F̂ (3), M̂ (3)
-  const ArticulatedRoot& a = *root_;
-  const int n = model_.n, hub = 6 * n + 4, link = 6 * n + 5;
-  Eigen::Vector3d C, Cdot;
-  a.drive.lowerEnd(bladeAzimuth(t), omega(t), C, Cdot);
-  std::array<AD, kMaxHinges> q, qd;
-  for (int k = 0; k < kMaxHinges; ++k) {
-    q[k] = AD(x(hingeAngles() + k), 10, k);
-    qd[k] = AD(xdot(hingeAngles() + k), Eigen::Matrix<double, 10, 1>::Zero());
-    qd[k].derivatives()(k) = c;  // ẋ = c x + b
-  }
-  const AD T(x(linkTension()), 10, 3);
-  Vec3<AD> F, M;
-  for (int k = 0; k < 3; ++k) {
-    F(k) = AD(x(rootForce() + k), 10, 4 + k);
-    M(k) = AD(x(rootMoment() + k), 10, 7 + k);
-  }
-  const auto res = articulatedRootResidual<AD>(a, q, qd, T, F, M, C, Cdot);
-  const Vec3<AD> rot = rodrigues::compose<AD>(res.rot_root, rel_[0].cast<AD>());
-  Eigen::Matrix<double, 3, 10> dpos, drot, dhinge;
-  Eigen::Matrix<double, 1, 10> dlink;
-  for (int k = 0; k < 3; ++k) {
-    r(3 * 2 + k) += res.u_root(k).value();
-    r(3 * 3 + k) += rot(k).value();
-    r(3 * hub + k) += res.hinge(k).value();
-    dpos.row(k) = res.u_root(k).derivatives().transpose();
-    drot.row(k) = rot(k).derivatives().transpose();
-    dhinge.row(k) = res.hinge(k).derivatives().transpose();
-  }
-  r(3 * link) += res.link.value();
-  r(3 * link + 1) += x(linkTension() + 1);  // padding
-  r(3 * link + 2) += x(linkTension() + 2);
-  dlink = res.link.derivatives().transpose();
-  if (!want_jacobian) return;
-  jac_.add(h_pos_hub_, dpos.leftCols<3>());
-  jac_.add(h_rot_hub_, drot.leftCols<3>());
-  jac_.add(h_hub_hub_, dhinge.leftCols<3>());
-  Mat3<double> b = Mat3<double>::Zero();
-  b.col(0) = dhinge.col(3);
-  jac_.add(h_hub_link_, b);
-  jac_.add(h_hub_F_, dhinge.middleCols<3>(4));
-  jac_.add(h_hub_M_, dhinge.middleCols<3>(7));
-  b.setZero();
-  b.row(0) = dlink.leftCols<3>();
-  jac_.add(h_link_hub_, b);
-  b.setZero();
-  b(0, 0) = dlink(3);
-  b(1, 1) = 1.0;
-  b(2, 2) = 1.0;
-  jac_.add(h_link_link_, b);
-}
-
 ArticulatedRootResidual<double> BeamSystem::rootState(double t, const Eigen::VectorXd& x,
                                                       const Eigen::VectorXd& xdot) const {
   const ArticulatedRoot& a = *root_;
   Eigen::Vector3d C, Cdot;
-  a.drive.lowerEnd(bladeAzimuth(t), omega(t), C, Cdot);
-  std::array<double, kMaxHinges> q, qd;
-  for (int k = 0; k < kMaxHinges; ++k) {
+  linkLowerEnd(t, C, Cdot);
+  std::array<double, kMaxHinges> q{0.0, 0.0, 0.0}, qd{0.0, 0.0, 0.0};
+  for (int k = 0; k < a.n_hinges; ++k) {
     q[k] = x(hingeAngles() + k);
     qd[k] = xdot(hingeAngles() + k);
   }
-  return articulatedRootResidual<double>(a, q, qd, x(linkTension()),
+  return articulatedRootResidual<double>(a, q, qd, link_ >= 0 ? x(linkTension()) : 0.0,
                                          Eigen::Vector3d(x.segment<3>(rootForce())),
                                          Eigen::Vector3d(x.segment<3>(rootMoment())), C, Cdot);
+}
+
+void BeamSystem::linkLowerEnd(double t, Eigen::Vector3d& C, Eigen::Vector3d& Cdot) const {
+  if (!root_) {
+    C.setZero();
+    Cdot.setZero();
+    return;
+  }
+  if (port_.active)
+    root_->drive.lowerEndOnPlate<double>(bladeAzimuth(t), omega(t), port_.s, port_.sdot, C, Cdot);
+  else
+    root_->drive.lowerEnd(bladeAzimuth(t), omega(t), C, Cdot);
 }
 
 void BeamSystem::hubLoads(double t, const Eigen::VectorXd& x, Eigen::Vector3d& F, Eigen::Vector3d& M) const {
@@ -506,28 +484,7 @@ void BeamSystem::updateRelativeReferences() {
   rel_[n] = rel(rbar_[n - 1] * rbar_[n].transpose());
 }
 
-std::string BeamSystem::unknownName(int i) const {
-  static const char* groups[6] = {"u", "theta", "F", "M", "P", "H"};
-  const std::string c = std::to_string(i % 3 + 1);
-  if (i < 3) return "root force F" + c;
-  if (i < 6) return "root moment M" + c;
-  if (i < tipDisplacement()) {
-    const int e = (i - 6) / 18, g = ((i - 6) % 18) / 3;
-    return "element " + std::to_string(e + 1) + " " + groups[g] + c;
-  }
-  if (i < tipRotation()) return "tip displacement u" + c;
-  if (i < hingeAngles()) return "tip rotation theta" + c;
-  if (root_ && i < linkTension()) {
-    const int k = i - hingeAngles();
-    if (k < root_->n_hinges) {
-      static const char* kinds[3] = {"flap", "lag", "pitch"};
-      return std::string(kinds[static_cast<int>(root_->hinges[static_cast<std::size_t>(k)].kind)]) +
-             " hinge angle";
-    }
-    return "unused hinge slot";
-  }
-  return i == linkTension() ? "pitch link tension" : "unused slot";
-}
+std::string BeamSystem::unknownName(int i) const { return map_.unknownName(i); }
 
 void BeamSystem::setReferences(const std::vector<Eigen::Matrix3d>& refs) {
   if (refs.size() != rbar_.size()) throw std::invalid_argument("BeamSystem::setReferences: wrong count");

@@ -6,59 +6,53 @@
 namespace rotorsim {
 
 void BlockSparseMatrix::finalize() {
-  std::sort(declared_.begin(), declared_.end());
-  declared_.erase(std::unique(declared_.begin(), declared_.end()), declared_.end());
-  group_col_start_.assign(n_groups_ + 1, 0);
-  block_rows_.clear();
-  for (const auto& [cg, rg] : declared_) {
-    if (cg < 0 || cg >= n_groups_ || rg < 0 || rg >= n_groups_)
+  // Entries (col, row) of every declared block, sorted and unique: the CSC pattern.
+  std::vector<std::pair<int, int>> e;
+  std::size_t count = 0;
+  for (const auto& d : declared_) count += static_cast<std::size_t>(d.nr) * static_cast<std::size_t>(d.nc);
+  e.reserve(count);
+  for (const auto& d : declared_) {
+    if (d.row < 0 || d.col < 0 || d.nr < 1 || d.nc < 1 || d.row + d.nr > n_ || d.col + d.nc > n_)
       throw std::out_of_range("BlockSparseMatrix: block outside the matrix");
-    ++group_col_start_[cg + 1];
-    block_rows_.push_back(rg);
+    for (int k = 0; k < d.nc; ++k)
+      for (int i = 0; i < d.nr; ++i) e.emplace_back(d.col + k, d.row + i);
   }
-  for (int g = 0; g < n_groups_; ++g) group_col_start_[g + 1] += group_col_start_[g];
-  const int n = 3 * n_groups_;
-  col_ptr_.assign(n + 1, 0);
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  col_ptr_.assign(n_ + 1, 0);
   row_idx_.clear();
-  for (int cg = 0; cg < n_groups_; ++cg) {
-    const int nb = group_col_start_[cg + 1] - group_col_start_[cg];
-    for (int k = 0; k < 3; ++k) {
-      const int col = 3 * cg + k;
-      col_ptr_[col + 1] = col_ptr_[col] + 3 * nb;
-      for (int b = group_col_start_[cg]; b < group_col_start_[cg + 1]; ++b)
-        for (int i = 0; i < 3; ++i) row_idx_.push_back(3 * block_rows_[b] + i);
-    }
+  row_idx_.reserve(e.size());
+  for (const auto& [c, r] : e) {
+    ++col_ptr_[c + 1];
+    row_idx_.push_back(r);
   }
+  for (int c = 0; c < n_; ++c) col_ptr_[c + 1] += col_ptr_[c];
   values_.assign(row_idx_.size(), 0.0);
   finalized_ = true;
 }
 
-BlockHandle BlockSparseMatrix::handle(int row_group, int col_group) const {
-  BlockHandle h;
+int BlockSparseMatrix::entryIndex(int row, int col) const {
   if (!finalized_) throw std::logic_error("BlockSparseMatrix::handle before finalize");
-  const auto b0 = block_rows_.begin() + group_col_start_[col_group];
-  const auto b1 = block_rows_.begin() + group_col_start_[col_group + 1];
-  const auto it = std::lower_bound(b0, b1, row_group);
-  if (it == b1 || *it != row_group) throw std::logic_error("BlockSparseMatrix: block not declared");
-  const int pos = static_cast<int>(it - b0);
-  for (int k = 0; k < 3; ++k) h.col_offset[k] = col_ptr_[3 * col_group + k] + 3 * pos;
-  return h;
+  if (col < 0 || col >= n_) throw std::logic_error("BlockSparseMatrix: block not declared");
+  const auto b0 = row_idx_.begin() + col_ptr_[col];
+  const auto b1 = row_idx_.begin() + col_ptr_[col + 1];
+  const auto it = std::lower_bound(b0, b1, row);
+  if (it == b1 || *it != row) throw std::logic_error("BlockSparseMatrix: block not declared");
+  return static_cast<int>(it - row_idx_.begin());
 }
 
 void BlockSparseMatrix::assignBlockDiagonal(const std::vector<const BlockSparseMatrix*>& parts) {
-  n_groups_ = 0;
+  n_ = 0;
   col_ptr_.assign(1, 0);
   row_idx_.clear();
   for (const BlockSparseMatrix* m : parts) {
-    const int row0 = 3 * n_groups_, nz0 = col_ptr_.back();
+    const int row0 = n_, nz0 = col_ptr_.back();
     for (int c = 0; c < m->rows(); ++c) col_ptr_.push_back(nz0 + m->col_ptr_[c + 1]);
     for (int r : m->row_idx_) row_idx_.push_back(row0 + r);
-    n_groups_ += m->n_groups_;
+    n_ += m->n_;
   }
   values_.assign(row_idx_.size(), 0.0);
   declared_.clear();
-  group_col_start_.clear();
-  block_rows_.clear();
   finalized_ = true;
 }
 

@@ -7,20 +7,27 @@
 //   force/moment rows:   Σ element end contributions + F̂/M̂ (root) − applied point and distributed loads
 //   position rows:       b⁺_{j−1} − b⁻_j   (root: û_root = 0 on the left; tip: û_tip on the right)
 //   rotation rows:       compose(a⁺_{j−1}, r_{j−1,j}) − a⁻_j
-// With an articulated root (hub/articulated_root.hpp) two more groups follow: 6N+4 the hinge angles q
-// (rows: hinge moment equations) and 6N+5 the pitch-link tension [T, 0, 0] (rows: link equation, padding);
-// the root position/rotation rows then take û_root(q), R_root(q) instead of the clamp.
+// The layout is an explicit UnknownMap (assembly/unknown_map.hpp): the beam core's slices (root force, root
+// moment, element 1..N, tip displacement, tip rotation) and then the slices of the root components
+// (assembly/root_components.hpp), each with its own equations at the same indices:
+//   clamped:     ClampComponent (no unknowns; û_root = 0, R_root = Δ)
+//   articulated: HingeChainComponent (n_hinges angles q, hinge moment equations; the root position/rotation
+//                rows take û_root(q), R_root(q)) and, with a control system, PitchLinkComponent (the link
+//                tension T, 1 unknown, the link equation).
 //
 // Large rotations: each element (and the tip) carries a reference rotation R̄ and θ parametrises
 // R = R(θ) R̄. After each converged step `rebase` moves any element whose |θ| exceeds a threshold onto a
 // new reference (R̄ ← R, θ ← 0), so Rodrigues parameters never approach their 180° singularity. Adjacent
 // references differ by r_{j−1,j} = param(R̄_{j−1} R̄_jᵀ); with all R̄ = Δ the equations are exactly the seed's.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "rotorsim/assembly/component.hpp"
 #include "rotorsim/assembly/dae_system.hpp"
+#include "rotorsim/assembly/unknown_map.hpp"
 #include "rotorsim/hub/articulated_root.hpp"
 #include "rotorsim/io/case_spec.hpp"
 #include "rotorsim/structure/beam_element.hpp"
@@ -33,15 +40,20 @@ public:
   BeamSystem(BeamModel model, double omega_rad_s, TimeFunction omega_function,
              std::vector<PointLoad> point_loads, std::vector<DistributedLoad> distributed_loads,
              std::optional<ArticulatedRoot> root = std::nullopt, double psi_offset = 0.0);
+  // Components keep references into this object (the root, the swashplate port): neither copied nor moved.
+  BeamSystem(const BeamSystem&) = delete;
+  BeamSystem& operator=(const BeamSystem&) = delete;
 
-  int size() const override { return 18 * model_.n + 12 + (root_ ? 6 : 0); }
+  int size() const override { return map_.size(); }
   BlockSparseMatrix& jacobian() override { return jac_; }
   void evaluate(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double c, Eigen::VectorXd& r,
                 bool want_jacobian) override;
-  const Eigen::VectorXd& rowScale() const override { return row_scale_; }
-  const Eigen::VectorXd& colScale() const override { return col_scale_; }
-  const Eigen::VectorXd& differentialMask() const override { return diff_mask_; }
-  const Eigen::VectorXd& errorControlMask() const override { return error_mask_; }
+  const Eigen::VectorXd& rowScale() const override { return map_.rowScale(); }
+  const Eigen::VectorXd& colScale() const override { return map_.colScale(); }
+  const Eigen::VectorXd& differentialMask() const override { return map_.differentialMask(); }
+  const Eigen::VectorXd& errorControlMask() const override { return map_.errorControlMask(); }
+  /// The layout of the unknowns (named slices; names, scales and masks per unknown).
+  const UnknownMap& unknownMap() const { return map_; }
 
   /// Loads from another module (the aerodynamics), consistent nodal forces and moments in frame a, size
   /// n + 1, held fixed during a Newton solve (loose coupling); multiplied by the load scale like all loads.
@@ -60,14 +72,14 @@ public:
   const BeamModel& model() const { return model_; }
   int elements() const { return model_.n; }
 
-  // Offsets of the unknowns.
+  // Offsets of the unknowns (the beam core's slices come first, in this fixed order).
   static constexpr int rootForce() { return 0; }
   static constexpr int rootMoment() { return 3; }
   static constexpr int elementState(int i, int group) { return 6 + 18 * i + 3 * group; }
-  int tipDisplacement() const { return 6 + 18 * model_.n; }
-  int tipRotation() const { return 9 + 18 * model_.n; }
-  int hingeAngles() const { return 12 + 18 * model_.n; }  // articulated only: q_1..q_3
-  int linkTension() const { return 15 + 18 * model_.n; }  // articulated only: T
+  int tipDisplacement() const { return tip_; }
+  int tipRotation() const { return tip_ + 3; }
+  int hingeAngles() const { return hinges_; }  // articulated only: q_1..q_{n_hinges}, else −1
+  int linkTension() const { return link_; }    // with a pitch link only: T, else −1
   const std::optional<ArticulatedRoot>& articulatedRoot() const { return root_; }
   /// The articulated root's residual parts at (t, x, xdot): kinematics, link elongation, hinge moments.
   ArticulatedRootResidual<double> rootState(double t, const Eigen::VectorXd& x,
@@ -103,10 +115,23 @@ public:
   void setReferences(const std::vector<Eigen::Matrix3d>& refs);
   /// The swashplate drive of the pitch link (controls or swashplate height and tilts); null without a link.
   PitchLinkDrive* pitchDrive() { return root_ && root_->has_link ? &root_->drive : nullptr; }
+  /// The link's lower end C and its velocity (frame a) at time t: prescribed by the drive, or on the rotor's
+  /// swashplate at the state last handed in (setSwashplateState).
+  void linkLowerEnd(double t, Eigen::Vector3d& C, Eigen::Vector3d& Cdot) const;
+  /// Connect the pitch link's lower end to a rotor-level swashplate (MultiBladeSystem with a servo
+  /// swashplate); its state s = (h, α_c, α_s) and ṡ are then handed in before each evaluation.
+  void connectSwashplate() { port_.active = true; }
+  void setSwashplateState(const Eigen::Vector3d& s, const Eigen::Vector3d& sdot) {
+    port_.s = s;
+    port_.sdot = sdot;
+  }
+  /// The coupling with the swashplate: this blade's rows' derivatives with respect to s and the link's
+  /// generalized force on the plate (valid after evaluate).
+  const SwashplatePort& swashplatePort() const { return port_; }
 
 private:
+  void buildLayout();
   void buildPattern();
-  void buildScales();
   void updateRelativeReferences();
   BeamElementStates<double> gather(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, int i) const;
 
@@ -120,6 +145,10 @@ private:
   std::vector<Eigen::Matrix3d> rbar_;  // N element references + 1 tip reference
   std::vector<Eigen::Vector3d> rel_;   // r_{j−1,j} for node j = 0..N (node 0: root clamp → element 0)
   BlockSparseMatrix jac_;
+  UnknownMap map_;
+  int tip_ = 0, hinges_ = -1, link_ = -1;
+  SwashplatePort port_;
+  std::vector<std::unique_ptr<Component>> components_;
   struct ElementHandles {
     std::array<std::array<BlockHandle, kCols>, kRows> h;
   };
@@ -128,11 +157,6 @@ private:
   std::optional<ArticulatedRoot> root_;
   std::vector<Eigen::Matrix<double, 6, 1>> external_;
   double psi_offset_ = 0.0;
-  // articulated root blocks: root pos/rot rows × hub; hub rows × F̂, M̂, hub, link; link rows × hub, link
-  BlockHandle h_pos_hub_, h_rot_hub_, h_hub_F_, h_hub_M_, h_hub_hub_, h_hub_link_, h_link_hub_, h_link_link_;
-  void evaluateRoot(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double c,
-                    Eigen::VectorXd& r, bool want_jacobian);
-  Eigen::VectorXd row_scale_, col_scale_, diff_mask_, error_mask_;
 
   // Precomputed load placement.
   struct NodalWeight {

@@ -49,6 +49,27 @@ struct PitchLinkDrive {
     C = C0 + dz * Eigen::Vector3d::UnitZ();
     Cdot = (dz_dpsi * omega) * Eigen::Vector3d::UnitZ();
   }
+  /// Radius of the lower end's circle about the shaft.
+  double lowerEndRadius() const { return std::hypot(C0(0), C0(1)); }
+  /// g(ψ_C) = ∂Δz/∂s: vertical travel of the lower end per unit plate heave and tilts s = (h, α_c, α_s).
+  Eigen::Vector3d plateGradient(double psi_m) const {
+    const double pc = psi_m + phase, rc = lowerEndRadius();
+    return Eigen::Vector3d(1.0, rc * std::cos(pc), rc * std::sin(pc));
+  }
+  /// Lower end on a swashplate whose heave and tilts are unknowns s (rotor level, control/servo_swashplate):
+  /// Δz = g(ψ_C)·s as in the swashplate form, Δż = g·ṡ + Ω (dg/dψ)·s. Templated for AD.
+  template <class T>
+  void lowerEndOnPlate(double psi_m, double omega, const Vec3<T>& s, const Vec3<T>& sdot, Vec3<T>& C,
+                       Vec3<T>& Cdot) const {
+    const double pc = psi_m + phase, rc = lowerEndRadius();
+    const double cp = std::cos(pc), sp = std::sin(pc);
+    const T dz = s(0) + rc * (s(1) * cp + s(2) * sp);
+    const T dz_dpsi = rc * (-s(1) * sp + s(2) * cp);
+    C = C0.cast<T>();
+    C(2) += dz;
+    Cdot.setZero();
+    Cdot(2) = sdot(0) + rc * (sdot(1) * cp + sdot(2) * sp) + dz_dpsi * omega;
+  }
 };
 
 }  // namespace rotorsim

@@ -5,9 +5,10 @@
 //             (the horn term only for hinges inboard of the horn's body; f_link = −T e on the horn)
 //   link:     T − k_pl E − c_pl Ė = 0
 //   beam root position / rotation (replacing the clamp): û_root = r_root(q) − X_root, R_root = Q_n(q).
-// F̂, M̂ are the beam's internal force and moment at its root (frame a). Unused hinge slots and the
-// link's padding rows are identities. Templated on the scalar: the hub rows of the Jacobian come from
-// forward-mode AD of this function (exact, no allocation with fixed-size derivatives).
+// F̂, M̂ are the beam's internal force and moment at its root (frame a). Unused hinge slots (k ≥ n_hinges)
+// give q_k, unused by the assembly (the hinge chain owns n_hinges unknowns). Templated on the scalar: the
+// hub rows of the Jacobian come from forward-mode AD of this function (exact, no allocation with
+// fixed-size derivatives), also with respect to the link's lower end C (a swashplate's unknowns).
 #pragma once
 #include "rotorsim/control/pitch_link.hpp"
 #include "rotorsim/hub/hinge_chain.hpp"
@@ -41,6 +42,7 @@ struct ArticulatedRootResidual {
   T link;                      // link constitutive equation (T itself if there is no link)
   T elongation;                // E
   Vec3<T> f_link;              // force of the link on the horn
+  Vec3<T> e;                   // unit vector of the link from its lower end C to the horn point P
   Vec3<T> r_P;                 // current horn point
   Vec3<T> moment_about_hinge;  // w_k · [M̂ + (r_root − c_k) × F̂] per slot (the blade's moment, no link)
 };
@@ -49,8 +51,8 @@ template <class T>
 ArticulatedRootResidual<T> articulatedRootResidual(const ArticulatedRoot& a,
                                                    const std::array<T, kMaxHinges>& q,
                                                    const std::array<T, kMaxHinges>& qd, const T& tension,
-                                                   const Vec3<T>& F, const Vec3<T>& M,
-                                                   const Eigen::Vector3d& C, const Eigen::Vector3d& Cdot) {
+                                                   const Vec3<T>& F, const Vec3<T>& M, const Vec3<T>& C,
+                                                   const Vec3<T>& Cdot) {
   using std::sqrt;
   ArticulatedRootResidual<T> r;
   const HingePose<T> p = hingePose<T>(a.hinges, a.n_hinges, q);
@@ -63,16 +65,18 @@ ArticulatedRootResidual<T> articulatedRootResidual(const ArticulatedRoot& a,
   r.f_link.setZero();
   r.elongation = T(0);
   r.r_P.setZero();
+  r.e.setZero();
   if (a.has_link) {
     r.r_P = bodyPoint<T>(p, a.hinges, a.horn_body, a.horn_point);
-    const Vec3<T> L = r.r_P - C.cast<T>();
+    const Vec3<T> L = r.r_P - C;
     const T len = sqrt(L.squaredNorm());
     const Vec3<T> e = L / len;
+    r.e = e;
     Vec3<T> rPdot = Vec3<T>::Zero();
     for (int j = 1; j <= a.horn_body; ++j)
       rPdot += p.w[j].cross(r.r_P - p.c[j]) * qd[static_cast<std::size_t>(j - 1)];
     r.elongation = len - T(a.l_pl);
-    const T edot = e.dot(rPdot - Cdot.cast<T>());
+    const T edot = e.dot(rPdot - Cdot);
     r.link = tension - T(a.k_pl) * r.elongation - T(a.c_pl) * edot;
     r.f_link = -tension * e;
   } else {
