@@ -536,6 +536,7 @@ public:
 private:
   TimeFunction timeFunction(const Tree& t, const std::string& path) const;
   void readRotor(const MapView& top, CaseSpec& c) const;
+  void readServos(const Tree& t, const MapView& sw, ControlSpec& ctl) const;
   void readBlade(const Tree& t, const std::string& path, const Tree* radius_node, double radius,
                  BladeSpec& b) const;
   SectionStation readStation(const Tree& t, const std::string& path, const BeamRange& beam) const;
@@ -1110,8 +1111,9 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
     ctl.link_length_m = numberOr(link, "length_m", -1.0, kPositive);
     if (const Tree* sn = cm.get("swashplate")) {
       const MapView sw =
-          map(*sn, cm.at("swashplate"), {"phase_deg", "height_m", "tilt_cos_deg", "tilt_sin_deg"});
+          map(*sn, cm.at("swashplate"), {"phase_deg", "height_m", "tilt_cos_deg", "tilt_sin_deg", "servos"});
       ctl.swashplate_phase_rad = numberOr(sw, "phase_deg", 0.0) * kDegToRad;
+      if (const Tree* sv = sw.get("servos")) readServos(*sv, sw, ctl);
       if (sw.get("height_m") || sw.get("tilt_cos_deg") || sw.get("tilt_sin_deg")) {
         ctl.mode = ControlSpec::Mode::Swashplate;
         ctl.height_m = numberOr(sw, "height_m", 0.0);
@@ -1127,8 +1129,33 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
       ctl.collective_rad = numberOr(cc, "collective_deg", 0.0) * kDegToRad;
       ctl.cyclic_cos_rad = numberOr(cc, "cyclic_cos_deg", 0.0) * kDegToRad;
       ctl.cyclic_sin_rad = numberOr(cc, "cyclic_sin_deg", 0.0) * kDegToRad;
+      if (ctl.servos)
+        fail(cm.keyPos("controls"), cm.at("controls"),
+             "servos command the swashplate's height and tilts, not the pitch controls",
+             "swashplate: {height_m, tilt_cos_deg, tilt_sin_deg, servos: {...}}");
     }
+    if (ctl.servos) ctl.mode = ControlSpec::Mode::Swashplate;
   }
+}
+
+// rotor.control.swashplate.servos (control/servo_swashplate.hpp).
+void Reader::readServos(const Tree& t, const MapView& sw, ControlSpec& ctl) const {
+  const std::string path = sw.at("servos");
+  const MapView so = map(t, path, {"radius_m", "azimuths_deg", "stiffness_N_m", "damping_Ns_m"});
+  ctl.servos = true;
+  ctl.servo_radius_m = number(so.need("radius_m", "radius_m > 0"), so.at("radius_m"), kPositive);
+  const auto az =
+      numbers(so.need("azimuths_deg", "azimuths_deg: [a, b, c] (three servos)"), so.at("azimuths_deg"), 3);
+  for (int j = 0; j < 3; ++j) ctl.servo_azimuths_rad[static_cast<std::size_t>(j)] = az[j] * kDegToRad;
+  // the three servo points must fix the plate: det[1, cos φ_j, sin φ_j] ≠ 0 (not all on one line)
+  Eigen::Matrix3d G;
+  for (int j = 0; j < 3; ++j) G.row(j) << 1.0, std::cos(az[j] * kDegToRad), std::sin(az[j] * kDegToRad);
+  if (std::abs(G.determinant()) < 1e-3)
+    fail(so.keyPos("azimuths_deg"), so.at("azimuths_deg"), "the three servos do not fix the plate's tilts",
+         "three distinct azimuths, e.g. [0, 120, 240]");
+  ctl.servo_stiffness_N_m =
+      number(so.need("stiffness_N_m", "stiffness_N_m > 0"), so.at("stiffness_N_m"), kPositive);
+  ctl.servo_damping_Ns_m = numberOr(so, "damping_Ns_m", 0.0, kNonNegative);
 }
 
 void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {

@@ -77,13 +77,14 @@ struct Outputs {
   double radius = 1.0;
   CsvWriter tip, root, span, hub;
   std::unique_ptr<CsvWriter> hinges, link, swash, stations;
+  std::unique_ptr<CsvWriter> servos;  // servos.csv (rotor.control.swashplate.servos), see enableServos
   bool clipped = false;
   bool cw = false;
 
   /// All per-step writers (for file-output switching and sinks).
   std::vector<CsvWriter*> writers() {
     std::vector<CsvWriter*> w{&tip, &root, &span, &hub};
-    for (auto* p : {hinges.get(), link.get(), swash.get(), stations.get()})
+    for (auto* p : {hinges.get(), link.get(), swash.get(), stations.get(), servos.get()})
       if (p) w.push_back(p);
     return w;
   }
@@ -123,7 +124,18 @@ struct Outputs {
                                    "flap_m", "lag_m", "F1_N", "F2_N", "F3_N", "M1_Nm", "M2_Nm", "M3_Nm"});
   }
 
+  /// servos.csv: the servo swashplate's heave and tilts and each servo's command, travel and force on the
+  /// plate (up positive). Call right after construction when the rotor has servos.
+  void enableServos(const std::string& dir) {
+    std::vector<std::string> cols{"time_s", "psi_deg", "height_m", "tilt_cos_deg", "tilt_sin_deg"};
+    for (int j = 1; j <= 3; ++j)
+      for (const char* q : {"command_m", "travel_m", "force_N"})
+        cols.push_back("servo" + std::to_string(j) + "_" + q);
+    servos = std::make_unique<CsvWriter>(dir + "/servos.csv", cols);
+  }
+
   void write(const MultiBladeSystem& rotor, double t, const Eigen::VectorXd& X, const Eigen::VectorXd& Xdot) {
+    rotor.syncSwashplate(X, Xdot);  // the links' lower ends at this state (servo swashplate only)
     double psi = std::fmod(rotor.blade(0).azimuth(t) * kRad2Deg, 360.0);
     if (psi < 0) psi += 360.0;
     if (psi > 360.0 - 1e-9) psi = 0.0;
@@ -193,7 +205,7 @@ struct Outputs {
           link->row(lv, 1);
           // the link pulls the swashplate toward the horn: +T e at C (e from C to P)
           Eigen::Vector3d C, Cd;
-          sys.articulatedRoot()->drive.lowerEnd(sys.bladeAzimuth(t), sys.omega(t), C, Cd);
+          sys.linkLowerEnd(t, C, Cd);
           const Eigen::Vector3d f = -st.f_link;
           Fs += toHub(f, sys.bladeAzimuth(t), cw);
           Ms += toHub(C.cross(f), sys.bladeAzimuth(t), cw);
@@ -206,6 +218,15 @@ struct Outputs {
     if (swash) {
       const double sv[8] = {t, psi, Fs(0), Fs(1), Fs(2), Ms(0), Ms(1), Ms(2)};
       swash->row(sv, 0);
+    }
+    if (servos && rotor.swashplate()) {
+      const ServoSwashplateComponent& p = *rotor.swashplate();
+      const Eigen::Vector3d s = p.state(X), l = p.commandedLengths(), z = p.servoTravel(X),
+                            f = p.servoForces(X, Xdot);
+      const double v[14] = {
+          t,    psi,  s(0), s(1) * kRad2Deg, s(2) * kRad2Deg, l(0), z(0), f(0), l(1), z(1), f(1),
+          l(2), z(2), f(2)};
+      servos->row(v, 0);
     }
   }
   void flush() {

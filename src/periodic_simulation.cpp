@@ -374,6 +374,7 @@ RunSummary runPeriodic(const CaseSpec& spec, const std::string& outdir, bool sho
     try {
       Outputs out(outdir, spec.rotor.root == RotorSpec::Root::Articulated, spec.rotor.control.enabled,
                   spec.rotor.clockwise, spec.output.stations_r_over_R, spec.rotor.radius_m);
+      if (spec.rotor.control.servos) out.enableServos(outdir);
       std::unique_ptr<AeroOutputs> aout;
       if (aero) aout = std::make_unique<AeroOutputs>(outdir);
       writeHarmonicSinks(out, aout.get(), coll, nb, spec.rotor.radius_m);

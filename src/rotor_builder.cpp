@@ -72,7 +72,16 @@ std::unique_ptr<MultiBladeSystem> makeRotor(const CaseSpec& spec, double omega) 
                                                   spec.point_loads, spec.distributed_loads, root,
                                                   2.0 * M_PI * m / r.blades));
   }
-  return std::make_unique<MultiBladeSystem>(std::move(blades));
+  std::unique_ptr<ServoSwashplateComponent> plate;
+  if (r.control.enabled && r.control.servos) {  // the elastic swashplate on servos carries every link
+    ServoSwashplate sv;
+    sv.radius = r.control.servo_radius_m;
+    sv.azimuth = r.control.servo_azimuths_rad;
+    sv.stiffness = r.control.servo_stiffness_N_m;
+    sv.damping = r.control.servo_damping_Ns_m;
+    plate = std::make_unique<ServoSwashplateComponent>(sv);
+  }
+  return std::make_unique<MultiBladeSystem>(std::move(blades), std::move(plate));
 }
 
 }  // namespace rotorsim

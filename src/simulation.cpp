@@ -85,6 +85,7 @@ RunSummary runModes(const CaseSpec& spec, const std::string& outdir) {
     const auto rotor = makeRotor(one, omega);
     Outputs out(outdir, spec.rotor.root == RotorSpec::Root::Articulated, spec.rotor.control.enabled,
                 spec.rotor.clockwise);  // the steady state the modes are taken about
+    if (spec.rotor.control.servos) out.enableServos(outdir);
     out.write(*rotor, 0.0, nominal.x, Eigen::VectorXd::Zero(nominal.x.size()));
   }
   auto writeModes = [&](std::FILE* f, const ModalRun& mr, double om, bool with_omega) {
@@ -189,6 +190,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   NewtonSolver newton(sys, *lin, nopt);
   Outputs out(outdir, spec.rotor.root == RotorSpec::Root::Articulated, spec.rotor.control.enabled,
               spec.rotor.clockwise, spec.output.stations_r_over_R, spec.rotor.radius_m);
+  if (spec.rotor.control.servos) out.enableServos(outdir);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
   std::unique_ptr<RotorAerodynamics> aero;
   std::unique_ptr<AeroOutputs> aout;

@@ -5,6 +5,7 @@
 // the test is skipped.
 #include <catch2/catch.hpp>
 
+#include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/time/bdf2.hpp"
 #include "support/test_blades.hpp"
 
@@ -105,5 +106,45 @@ TEST_CASE("No allocation in residual/Jacobian assembly, Newton iterations and BD
     return true;
   });
   CHECK(in_steps == 0);
+#endif
+}
+
+TEST_CASE("No allocation in the rotor's evaluation with hinges, pitch links and the servo swashplate",
+          "[unit]") {
+#if !ROTORSIM_COUNT_MALLOC
+  WARN("AddressSanitizer build: allocation counting unavailable, covered by the plain build");
+  return;
+#else
+  CaseSpec c;
+  c.rotor.blades = 3;
+  c.rotor.omega_rad_s = 30.0;
+  c.rotor.root = RotorSpec::Root::Articulated;
+  HingeSpec f, p;
+  f.type = HingeSpec::Type::Flap;
+  f.radius_m = 0.05;
+  p.type = HingeSpec::Type::Pitch;
+  p.radius_m = 0.08;
+  p.damper_Nms_per_rad = 0.1;
+  c.rotor.hinges = {f, p};
+  c.rotor.blade = uniformBlade(0.9, 6, seedSection(0.0), 0.1);
+  ControlSpec& ctl = c.rotor.control;
+  ctl.enabled = true;
+  ctl.horn_attach_m = Eigen::Vector3d(0.0, 0.03, 0.0);
+  ctl.link_lower_end_m = Eigen::Vector3d(0.08, 0.03, -0.1);
+  ctl.link_stiffness_N_m = 2e4;
+  ctl.link_damping_Ns_m = 2.0;
+  ctl.mode = ControlSpec::Mode::Swashplate;
+  ctl.height_m = 0.002;
+  ctl.servos = true;
+  ctl.servo_radius_m = 0.12;
+  ctl.servo_azimuths_rad = {0.0, 2.0, 4.0};
+  ctl.servo_stiffness_N_m = 1e5;
+  ctl.servo_damping_Ns_m = 10.0;
+  auto rotor = makeRotor(c, c.rotor.omega_rad_s);
+  Eigen::VectorXd x = rotor->undeformedState(0.0, true), xd = Eigen::VectorXd::Zero(rotor->size());
+  Eigen::VectorXd r(rotor->size());
+  rotor->evaluate(0.1, x, xd, 1500.0, r, true);
+  CHECK(allocationsDuring([&] { rotor->evaluate(0.1, x, xd, 1500.0, r, true); }) == 0);
+  CHECK(allocationsDuring([&] { rotor->evaluate(0.1, x, xd, 1500.0, r, false); }) == 0);
 #endif
 }

@@ -121,7 +121,9 @@ public:
   /// Connect the pitch link's lower end to a rotor-level swashplate (MultiBladeSystem with a servo
   /// swashplate); its state s = (h, α_c, α_s) and ṡ are then handed in before each evaluation.
   void connectSwashplate() { port_.active = true; }
-  void setSwashplateState(const Eigen::Vector3d& s, const Eigen::Vector3d& sdot) {
+  /// (const: the port caches the rotor's unknowns, so a const rotor can be brought to a given state for
+  /// outputs; see MultiBladeSystem::syncSwashplate.)
+  void setSwashplateState(const Eigen::Vector3d& s, const Eigen::Vector3d& sdot) const {
     port_.s = s;
     port_.sdot = sdot;
   }
@@ -147,7 +149,7 @@ private:
   BlockSparseMatrix jac_;
   UnknownMap map_;
   int tip_ = 0, hinges_ = -1, link_ = -1;
-  SwashplatePort port_;
+  mutable SwashplatePort port_;
   std::vector<std::unique_ptr<Component>> components_;
   struct ElementHandles {
     std::array<std::array<BlockHandle, kCols>, kRows> h;

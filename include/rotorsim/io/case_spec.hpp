@@ -2,6 +2,7 @@
 // The case reader (io/case_reader.hpp) builds it from YAML; the simulation consumes it; run.yaml echoes it.
 #pragma once
 #include <Eigen/Dense>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,11 @@ struct ControlSpec {
   Mode mode = Mode::Controls;
   double collective_rad = 0.0, cyclic_cos_rad = 0.0, cyclic_sin_rad = 0.0;  // θ0, θ1c, θ1s
   double height_m = 0.0, tilt_cos_rad = 0.0, tilt_sin_rad = 0.0;            // swashplate form
+  // swashplate.servos: the elastic non-rotating swashplate on three servos (control/servo_swashplate.hpp);
+  // absent: the prescribed (rigid) swashplate. Needs the swashplate form of the controls.
+  bool servos = false;
+  double servo_radius_m = 0.0, servo_stiffness_N_m = 0.0, servo_damping_Ns_m = 0.0;
+  std::array<double, 3> servo_azimuths_rad{0.0, 0.0, 0.0};
 };
 
 /// rotor.aero: lifting line (aero/lifting_line_section.hpp).

@@ -1,0 +1,57 @@
+# The hover case of cases/seed_rotor_hover_uniform_1p3deg.yaml (seed section V.B, uniform momentum inflow,
+# properties ASSUMED there) with the elastic non-rotating swashplate on three servos instead of the
+# prescribed swashplate (control/servo_swashplate.hpp, docs/theory.md "Servo swashplate").
+# The controls are the swashplate form: height 0.68062 mm = horn arm 0.03 m x sin(1.30 deg), i.e. the
+# collective 1.30 deg of the nominal linkage (link vertical: lower end directly below the horn point).
+# ASSUMED servo properties (the seed gives none): three servos 120 deg apart at radius 0.10 m (outside the
+# links' circle r_C = 0.0762 m), each 2.0e6 N/m (ten times the pitch link) and undamped. Hand estimate of the
+# swashplate tilt mode (docs/theory.md, non-rotating, rigid blades in feathering, I_f = i11 L = 6.04e-5 kg m2,
+# horn arm h = 0.03 m): K_tilt = 1.5 k_s r_s^2 = 3.0e4 N m/rad against N/2 k_pl r_C^2 = 2.3e3 N m/rad of the
+# links, omega^2 = k_pl h^2 K_tilt / ((K_tilt + N/2 k_pl r_C^2) I_f): 1660 rad/s = 8.3/rev, well above 4/rev
+# (the heave mode, K_h = 3 k_s against N k_pl, is at 8.4/rev). The servos take the pitch-link loads: their
+# forces are in servos.csv; the pitch stays within about k_pl/K of the prescribed swashplate's.
+schema_version: 1
+name: seed_rotor_servo_swashplate
+analysis:
+  type: transient
+  steps_per_rev: 360
+  revolutions: 2
+  initial_state: steady
+flight: {air_density_kg_m3: 1.225, speed_of_sound_m_s: 340.3, advance_ratio: 0.0, shaft_angle_deg: 0.0}
+rotor:
+  blades: 4
+  radius_m: 1.129
+  omega_rad_s: 199.38
+  root:
+    type: articulated
+    hinges:
+      - {type: flap, radius_m: 0.06}
+      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 5.0}
+      - {type: pitch, radius_m: 0.07}
+  control:
+    pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
+    swashplate:
+      phase_deg: 0.0
+      height_m: 0.00068062
+      tilt_cos_deg: 0.0
+      tilt_sin_deg: 0.0
+      servos: {radius_m: 0.10, azimuths_deg: [0.0, 120.0, 240.0], stiffness_N_m: 2.0e6, damping_Ns_m: 0.0}
+  aero:
+    chord_m: 0.06
+    airfoil: {linear: {cl_alpha_per_rad: 5.73, alpha0_deg: 0.0, cd0: 0.01, cm0: 0.0}}
+    aero_centre_offset_m: 0.0
+    root_cutout_m: 0.2
+    tip_loss: prandtl
+    pitch_rate_terms: true
+  inflow: {model: uniform}
+  blade:
+    root_radius_m: 0.08
+    elements: 10
+    sections:
+      - r_m: 0.08
+        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]
+        mass_per_length_kg_m: 0.40
+        inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]
+output:
+  every: 10
