@@ -8,8 +8,9 @@
 # swashplate tilt mode (docs/theory.md, non-rotating, rigid blades in feathering, I_f = i11 L = 6.04e-5 kg m2,
 # horn arm h = 0.03 m): K_tilt = 1.5 k_s r_s^2 = 3.0e4 N m/rad against N/2 k_pl r_C^2 = 2.3e3 N m/rad of the
 # links, omega^2 = k_pl h^2 K_tilt / ((K_tilt + N/2 k_pl r_C^2) I_f): 1660 rad/s = 8.3/rev, well above 4/rev
-# (the heave mode, K_h = 3 k_s against N k_pl, is at 8.4/rev). The servos take the pitch-link loads: their
-# forces are in servos.csv; the pitch stays within about k_pl/K of the prescribed swashplate's.
+# (the heave mode, K_h = 3 k_s against N k_pl, is at 8.1/rev; the blades' propeller stiffness raises both).
+# The servos take the pitch-link loads (servos.csv: 3 x 1.87 N up against 4 links at -1.40 N); the pitch at
+# the bearing stays within 0.002 deg of the prescribed swashplate's (plate heave -1 um).
 schema_version: 1
 name: seed_rotor_servo_swashplate
 analysis:

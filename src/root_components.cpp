@@ -153,7 +153,8 @@ void PitchLinkComponent::bindHandles(const BlockSparseMatrix& jac) {
 }
 
 void PitchLinkComponent::evaluate(const ComponentContext& ctx, const Eigen::VectorXd& x,
-                                  const Eigen::VectorXd& xdot, Eigen::VectorXd& r, BlockSparseMatrix& jac) {
+                                  const Eigen::VectorXd& /*xdot: read by the hinge chain's evaluation*/,
+                                  Eigen::VectorXd& r, BlockSparseMatrix& jac) {
   const auto& res = chain_.lastEvaluation().res;
   r(off_) += res.link.value();
   if (port_.active) {
