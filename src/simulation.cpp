@@ -70,6 +70,10 @@ bool finite(double v) { return std::isfinite(v); }
 /// modes.csv, mode_shapes.csv and the fan plot (CASE_FORMAT.md: mode, frequency_hz, frequency_per_rev,
 /// damping_ratio, kind; per rev is 0 when Ω = 0).
 RunSummary runModes(const CaseSpec& spec, const std::string& outdir) {
+  if (spec.rotor.control.servos)  // modalAtOmega takes blade 1 alone: only valid while the blades decouple
+    throw std::runtime_error(
+        "modes: a servo swashplate couples the blades; the modes analysis takes blade 1 "
+        "alone (prescribed swashplate) and does not support servos yet");
   RunSummary sum;
   const double omega = spec.rotor.omega_rad_s;
   const ModalRun nominal = modalAtOmega(spec, omega);

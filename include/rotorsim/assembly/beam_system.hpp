@@ -120,7 +120,12 @@ public:
   void linkLowerEnd(double t, Eigen::Vector3d& C, Eigen::Vector3d& Cdot) const;
   /// Connect the pitch link's lower end to a rotor-level swashplate (MultiBladeSystem with a servo
   /// swashplate); its state s = (h, α_c, α_s) and ṡ are then handed in before each evaluation.
-  void connectSwashplate() { port_.active = true; }
+  /// Until a state is handed in, the plate is where the controls command it (a blade evaluated without its
+  /// rotor sees the rigid, prescribed swashplate).
+  void connectSwashplate() {
+    port_.active = true;
+    if (root_) port_.s = Eigen::Vector3d(root_->drive.height, root_->drive.tilt_c, root_->drive.tilt_s);
+  }
   /// (const: the port caches the rotor's unknowns, so a const rotor can be brought to a given state for
   /// outputs; see MultiBladeSystem::syncSwashplate.)
   void setSwashplateState(const Eigen::Vector3d& s, const Eigen::Vector3d& sdot) const {
