@@ -161,6 +161,7 @@ private:
   void readInflow(const MapView& m, RotorSpec& r) const;
   void readRoot(const MapView& m, RotorSpec& r) const;
   void readControl(const MapView& m, RotorSpec& r) const;
+  void readServos(const Tree& t, const MapView& sw, ControlSpec& ctl) const;
   void readAnalysis(const MapView& top, CaseSpec& c) const;
   void readFlight(const MapView& top, CaseSpec& c) const;
   void readTrim(const MapView& top, CaseSpec& c) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rotorsim/assembly/servo_swashplate_component.hpp"
 #include "rotorsim/math/rodrigues.hpp"
 
 namespace rotorsim::detail {
@@ -88,6 +89,13 @@ ChannelSampler::ChannelSampler(ChannelSet& set, const Layout& layout, const Roto
     swash_ = &set.add(
         ChannelTable("swashplate", {"time_s", "psi_deg", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm"}));
   }
+  if (layout.servos) {  // the servo swashplate's heave and tilts; each servo's command, travel, force (up)
+    std::vector<std::string> cols{"time_s", "psi_deg", "height_m", "tilt_cos_deg", "tilt_sin_deg"};
+    for (int j = 1; j <= 3; ++j)
+      for (const char* q : {"command_m", "travel_m", "force_N"})
+        cols.push_back("servo" + std::to_string(j) + "_" + q);
+    servos_ = &set.add(ChannelTable("servos", cols));
+  }
   if (!layout.stations_r_over_R.empty())
     stations_ =
         &set.add(ChannelTable("stations",
@@ -142,6 +150,7 @@ void ChannelSampler::emit(ChannelTable& t, const double* v, bool store) {
 
 void ChannelSampler::sample(const MultiBladeSystem& rotor, double t, const Eigen::VectorXd& X,
                             const Eigen::VectorXd& Xdot, bool store) {
+  rotor.syncSwashplate(X, Xdot);  // the links' lower ends at this state (servo swashplate only)
   const double psi = azimuthDeg(rotor, t);
   const bool cw = layout_.clockwise;
   Eigen::Vector3d Fa = Eigen::Vector3d::Zero(), Ma = Eigen::Vector3d::Zero();
@@ -211,7 +220,7 @@ void ChannelSampler::sample(const MultiBladeSystem& rotor, double t, const Eigen
         emit(*link_, lv, store);
         // the link pulls the swashplate toward the horn: +T e at C (e from C to P)
         Eigen::Vector3d C, Cd;
-        sys.articulatedRoot()->drive.lowerEnd(sys.bladeAzimuth(t), sys.omega(t), C, Cd);
+        sys.linkLowerEnd(t, C, Cd);
         const Eigen::Vector3d f = -st.f_link;
         Fs += toHub(f, sys.bladeAzimuth(t), cw);
         Ms += toHub(C.cross(f), sys.bladeAzimuth(t), cw);
@@ -224,6 +233,15 @@ void ChannelSampler::sample(const MultiBladeSystem& rotor, double t, const Eigen
   if (swash_) {
     const double sv[8] = {t, psi, Fs(0), Fs(1), Fs(2), Ms(0), Ms(1), Ms(2)};
     emit(*swash_, sv, store);
+  }
+  if (servos_ && rotor.swashplate()) {
+    const ServoSwashplateComponent& p = *rotor.swashplate();
+    const Eigen::Vector3d sp = p.state(X), l = p.commandedLengths(), z = p.servoTravel(X),
+                          f = p.servoForces(X, Xdot);
+    const double v[14] = {
+        t,    psi,  sp(0), sp(1) * kRad2Deg, sp(2) * kRad2Deg, l(0), z(0), f(0), l(1), z(1), f(1),
+        l(2), z(2), f(2)};
+    emit(*servos_, v, store);
   }
   if (aero_) {
     const double R = rotor.blade(0).model().root_radius + rotor.blade(0).model().length;

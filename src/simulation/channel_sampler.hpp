@@ -37,7 +37,7 @@ double azimuthDeg(const MultiBladeSystem& rotor, double t);
 class ChannelSampler {
 public:
   struct Layout {
-    bool articulated = false, control = false, clockwise = false;
+    bool articulated = false, control = false, clockwise = false, servos = false;
     std::vector<double> stations_r_over_R;
     double radius = 1.0;
   };
@@ -48,6 +48,7 @@ public:
     l.articulated = rotor.root == RotorSpec::Root::Articulated;
     l.control = rotor.control.enabled;
     l.clockwise = rotor.clockwise;
+    l.servos = rotor.control.enabled && rotor.control.servos;
     l.stations_r_over_R = stations_r_over_R;
     l.radius = rotor.radius_m;
     return l;
@@ -74,7 +75,7 @@ private:
   const RotorAerodynamics* aero_;
   ChannelTable *tip_ = nullptr, *root_ = nullptr, *span_ = nullptr, *hub_ = nullptr, *hinges_ = nullptr,
                *link_ = nullptr, *swash_ = nullptr, *stations_ = nullptr, *air_ = nullptr, *rotor_ = nullptr,
-               *inflow_ = nullptr;
+               *inflow_ = nullptr, *servos_ = nullptr;
   HarmonicCollector* harmonics_ = nullptr;
   int blades_ = 1;
   double radius_ = 1.0;

@@ -253,6 +253,10 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
   const std::vector<std::string> cols{"mode", "frequency_hz",         "frequency_per_rev", "damping_ratio",
                                       "kind", "natural_frequency_hz", "real_1_s",          "imag_rad_s"};
   try {
+    if (model.rotor.control.enabled && model.rotor.control.servos)  // modalAtOmega takes blade 1 alone
+      throw std::runtime_error(
+          "modes: a servo swashplate couples the blades; the modes analysis takes blade 1 "
+          "alone (prescribed swashplate) and does not support servos yet");
     const double omega = model.rotor.omega_rad_s;
     const ModalRun nominal = modalAtOmega(model, s, omega);
     if (!nominal.ok) {
