@@ -92,7 +92,13 @@ const char* hingeName(HingeSpec::Type t) {
 }
 
 const char* airfoilName(AeroSpec::Airfoil a) {
-  return a == AeroSpec::Airfoil::Linear ? "linear" : a == AeroSpec::Airfoil::C81 ? "c81" : "csv";
+  switch (a) {
+    case AeroSpec::Airfoil::Linear: return "linear";
+    case AeroSpec::Airfoil::C81: return "c81";
+    case AeroSpec::Airfoil::Csv: return "csv";
+    case AeroSpec::Airfoil::Table: return "table";  // a table filled in code (model/airfoil.hpp)
+  }
+  return "?";
 }
 
 const char* inflowName(InflowSpec::Model m) {
@@ -205,6 +211,12 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(2, "swashplate: {phase_rad: " + yamlDouble(ct.swashplate_phase_rad) +
                 ", height_m: " + yamlDouble(ct.height_m) + ", tilt_cos_rad: " + yamlDouble(ct.tilt_cos_rad) +
                 ", tilt_sin_rad: " + yamlDouble(ct.tilt_sin_rad) + "}");
+  o.line(2, std::string("servos: {enabled: ") + (ct.servos ? "true" : "false") + ", radius_m: " +
+                yamlDouble(ct.servo_radius_m) + ", azimuths_rad: [" + yamlDouble(ct.servo_azimuths_rad[0]) +
+                ", " + yamlDouble(ct.servo_azimuths_rad[1]) + ", " + yamlDouble(ct.servo_azimuths_rad[2]) +
+                "], stiffness_N_m: " + yamlDouble(ct.servo_stiffness_N_m) +
+                ", damping_Ns_m: " + yamlDouble(ct.servo_damping_Ns_m) +
+                "}  # the elastic non-rotating swashplate on three servos (enabled), else prescribed");
   o.line(2, std::string("mode: ") + (ct.mode == ControlSpec::Mode::Swashplate ? "swashplate" : "controls") +
                 "  # controls: driven by controls; swashplate: by its height and tilts");
   o.line(2, "controls: {collective_rad: " + yamlDouble(ct.collective_rad) + ", cyclic_cos_rad: " +

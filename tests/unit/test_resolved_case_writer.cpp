@@ -154,6 +154,7 @@ const char* airfoilName(AeroSpec::Airfoil a) {
     case AeroSpec::Airfoil::Linear: return "linear";
     case AeroSpec::Airfoil::C81: return "c81";
     case AeroSpec::Airfoil::Csv: return "csv";
+    case AeroSpec::Airfoil::Table: return "table";
   }
   return "?";
 }
@@ -296,6 +297,12 @@ void checkEcho(const CaseSpec& c) {
   e.num("rotor.control.swashplate.height_m", ct.height_m);
   e.num("rotor.control.swashplate.tilt_cos_rad", ct.tilt_cos_rad);
   e.num("rotor.control.swashplate.tilt_sin_rad", ct.tilt_sin_rad);
+  e.boolean("rotor.control.servos.enabled", ct.servos);
+  e.num("rotor.control.servos.radius_m", ct.servo_radius_m);
+  e.vec("rotor.control.servos.azimuths_rad",
+        std::vector<double>(ct.servo_azimuths_rad.begin(), ct.servo_azimuths_rad.end()));
+  e.num("rotor.control.servos.stiffness_N_m", ct.servo_stiffness_N_m);
+  e.num("rotor.control.servos.damping_Ns_m", ct.servo_damping_Ns_m);
   e.text("rotor.control.mode", ct.mode == ControlSpec::Mode::Swashplate ? "swashplate" : "controls");
   e.num("rotor.control.controls.collective_rad", ct.collective_rad);
   e.num("rotor.control.controls.cyclic_cos_rad", ct.cyclic_cos_rad);
@@ -467,6 +474,11 @@ TEST_CASE("resolved case writer: every branch, distinct values", "[unit]") {
   ct.height_m = v();
   ct.tilt_cos_rad = v();
   ct.tilt_sin_rad = -v();
+  ct.servos = true;
+  ct.servo_radius_m = v();
+  ct.servo_azimuths_rad = {v(), v(), v()};
+  ct.servo_stiffness_N_m = 1.0e6 * v();
+  ct.servo_damping_Ns_m = v();
   AeroSpec& ae = r.aero;
   ae.chord_m = {{v(), v()}, {1.0, v()}};
   ae.airfoil = AeroSpec::Airfoil::C81;
