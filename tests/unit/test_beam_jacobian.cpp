@@ -8,7 +8,9 @@
 #include <Eigen/Dense>
 // AutoDiff needs Eigen's core first
 #include <catch2/catch.hpp>
+
 #include <unsupported/Eigen/AutoDiff>
+#include "fd_jacobian.hpp"
 
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "support/test_blades.hpp"
@@ -48,21 +50,10 @@ BeamSystem makeSystem(int n, double omega) {
 void checkAgainstFiniteDifferences(BeamSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                    double c) {
   const int n = sys.size();
-  Eigen::VectorXd r(n), rp(n), rm(n);
+  Eigen::VectorXd r(n);
   sys.evaluate(0.37, x, xd, c, r, true);
   const Eigen::MatrixXd J = Eigen::MatrixXd(sys.jacobian().toEigen());
-  Eigen::MatrixXd Jfd(n, n);
-  for (int k = 0; k < n; ++k) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x(k)));
-    Eigen::VectorXd xp = x, xm = x, xdp = xd, xdm = xd;
-    xp(k) += h;
-    xm(k) -= h;
-    xdp(k) += c * h * sys.differentialMask()(k);
-    xdm(k) -= c * h * sys.differentialMask()(k);
-    sys.evaluate(0.37, xp, xdp, c, rp, false);
-    sys.evaluate(0.37, xm, xdm, c, rm, false);
-    Jfd.col(k) = (rp - rm) / (2 * h);
-  }
+  const Eigen::MatrixXd Jfd = rotorsim::test::finiteDifferenceJacobian(sys, 0.37, x, xd, c);
   for (int i = 0; i < n; ++i) {
     const double scale = std::max(1.0, J.row(i).cwiseAbs().maxCoeff());
     for (int k = 0; k < n; ++k) {

@@ -3,7 +3,9 @@
 // differences of the rotor residual, the unknown map's slices of their own size, and the static balance of
 // the servo forces with the pitch-link loads resolved through the swashplate geometry.
 #include <catch2/catch.hpp>
+
 #include <cmath>
+#include "fd_jacobian.hpp"
 
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
@@ -79,21 +81,10 @@ TEST_CASE("Servo swashplate: rotor Jacobian with the plate's blocks = finite dif
   const int so = sys.swashplate()->offset();
   x.segment<3>(so) << 0.004, 0.03, -0.05;  // plate heave (m) and tilts (rad) of a plausible size
   const double cj = 900.0, t = 0.011;
-  Eigen::VectorXd r(n), rp(n), rm(n);
+  Eigen::VectorXd r(n);
   sys.evaluate(t, x, xd, cj, r, true);
   const Eigen::MatrixXd J = Eigen::MatrixXd(sys.jacobian().toEigen());
-  Eigen::MatrixXd Jfd(n, n);
-  for (int k = 0; k < n; ++k) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x(k)));
-    Eigen::VectorXd xp = x, xm = x, xdp = xd, xdm = xd;
-    xp(k) += h;
-    xm(k) -= h;
-    xdp(k) += cj * h * sys.differentialMask()(k);
-    xdm(k) -= cj * h * sys.differentialMask()(k);
-    sys.evaluate(t, xp, xdp, cj, rp, false);
-    sys.evaluate(t, xm, xdm, cj, rm, false);
-    Jfd.col(k) = (rp - rm) / (2 * h);
-  }
+  const Eigen::MatrixXd Jfd = rotorsim::test::finiteDifferenceJacobian(sys, t, x, xd, cj);
   double worst = 0.0, worst_plate = 0.0;
   for (int i = 0; i < n; ++i) {
     const double scale = std::max(1.0, J.row(i).cwiseAbs().maxCoeff());
