@@ -1,6 +1,8 @@
 // Articulated rotor and control system against closed forms (../shared/reference §4, §5).
 #include <catch2/catch.hpp>
+
 #include <cmath>
+#include "steady_rotor.hpp"
 
 #include "rotorsim/assembly/beam_mode_kind.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
@@ -35,20 +37,8 @@ HingeSpec hinge(HingeSpec::Type t, double r, double spring = 0.0, double damper 
   return h;
 }
 
-struct Steady {
-  std::unique_ptr<MultiBladeSystem> rotor;
-  Eigen::VectorXd x;
-};
-
-Steady steady(const CaseSpec& c) {
-  Steady s{makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s), {}};
-  auto lin = makeKluSolver();
-  NewtonSolver newton(*s.rotor, *lin, NewtonOptions{});
-  s.x = s.rotor->undeformedState(0.0, true);
-  const auto r = solveSteady(*s.rotor, newton, 0.0, s.x, SteadyOptions{});
-  REQUIRE(r.converged);
-  return s;
-}
+using Steady = rotorsim::test::SteadyRotor;
+Steady steady(const CaseSpec& c) { return rotorsim::test::steadyRotor(c); }
 
 std::vector<double> perRev(BeamSystem& sys, const Eigen::VectorXd& x, const char* kind, double omega) {
   auto lin = makeKluSolver();

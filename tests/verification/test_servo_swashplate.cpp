@@ -1,7 +1,9 @@
 // The servo swashplate against today's prescribed swashplate (rigid limit) and against a hand-derived
 // swashplate tilt frequency (docs/theory.md, "Servo swashplate").
 #include <catch2/catch.hpp>
+
 #include <cmath>
+#include "steady_rotor.hpp"
 
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/solve/modal_analysis.hpp"
@@ -59,20 +61,8 @@ void addServos(CaseSpec& c, double stiffness) {
   ctl.servo_stiffness_N_m = stiffness;
 }
 
-struct Steady {
-  std::unique_ptr<MultiBladeSystem> rotor;
-  Eigen::VectorXd x;
-};
-
-Steady steady(const CaseSpec& c) {
-  Steady s{makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s), {}};
-  auto lin = makeKluSolver();
-  NewtonSolver newton(*s.rotor, *lin, NewtonOptions{});
-  s.x = s.rotor->undeformedState(0.0, true);
-  const auto r = solveSteady(*s.rotor, newton, 0.0, s.x, SteadyOptions{});
-  REQUIRE(r.converged);
-  return s;
-}
+using Steady = rotorsim::test::SteadyRotor;
+Steady steady(const CaseSpec& c) { return rotorsim::test::steadyRotor(c); }
 
 }  // namespace
 
