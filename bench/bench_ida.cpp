@@ -102,7 +102,7 @@ Result runBdf2(const CaseSpec& spec, double dt, bool modified, double t_end) {
 
 Eigen::VectorXd kinematicMask(const BeamSystem& sys) {
   Eigen::VectorXd m = Eigen::VectorXd::Zero(sys.size());
-  for (int i = 0; i < sys.elements(); ++i) m.segment<6>(BeamSystem::elementState(i, 0)).setOnes();
+  for (int i = 0; i < sys.points(); ++i) m.segment<6>(BeamSystem::pointState(i, 0)).setOnes();
   return m;
 }
 

@@ -7,16 +7,16 @@ namespace rotorsim {
 const char* beamModeKind(const BeamSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXcd& shape) {
   double e[4] = {0, 0, 0, 0};  // axial, lag, flap, torsion
   const auto& m = sys.model();
-  for (int i = 0; i < m.n; ++i) {
-    const auto& el = m.el[i];
-    const Eigen::Vector3cd du = shape.segment<3>(BeamSystem::elementState(i, 0));
-    const Eigen::Vector3cd dth = shape.segment<3>(BeamSystem::elementState(i, 1));
-    const Eigen::Vector3d axis = sys.elementRotation(x, i) * el.Cab.col(0);
-    const double mu = el.Mass(0, 0);
-    e[0] += el.h * mu * std::norm(du(0));
-    e[1] += el.h * mu * std::norm(du(1));
-    e[2] += el.h * mu * std::norm(du(2));
-    e[3] += el.h * el.Mass(3, 3) * std::norm(axis.cast<std::complex<double>>().dot(dth));
+  for (int i = 0; i < m.points(); ++i) {
+    const auto& q = m.pt[i];
+    const Eigen::Vector3cd du = shape.segment<3>(BeamSystem::pointState(i, 0));
+    const Eigen::Vector3cd dth = shape.segment<3>(BeamSystem::pointState(i, 1));
+    const Eigen::Vector3d axis = sys.pointRotation(x, i) * q.Cab.col(0);
+    const double mu = q.Mass(0, 0);
+    e[0] += q.length * mu * std::norm(du(0));
+    e[1] += q.length * mu * std::norm(du(1));
+    e[2] += q.length * mu * std::norm(du(2));
+    e[3] += q.length * q.Mass(3, 3) * std::norm(axis.cast<std::complex<double>>().dot(dth));
   }
   static const char* names[4] = {"axial", "lag", "flap", "torsion"};
   return names[std::max_element(e, e + 4) - e];

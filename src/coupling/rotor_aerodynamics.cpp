@@ -106,10 +106,20 @@ RotorAerodynamics::RotorAerodynamics(const RotorSpec& rotor, const FlightSpec& f
         const double rg = m.root_radius + m.node_x[i] + gx[ng - 1][g] * m.el[i].h;
         gauss_twist_.push_back(twistFrame(twistAt(rotor.blade, rg) - twistAt(rotor.blade, m.el[i].r_centre)));
       }
+    // Elements of order p > 1: max(gauss_points, p + 1) points, so ∫ N_k f dx is exact for N_k (degree p)
+    // times a linear load; the sections are sampled on the element's fields (BeamSystem::fieldAt).
+    quad_.resize(static_cast<std::size_t>(m.max_order + 1));
+    for (const auto& e : m.el) {
+      AeroQuadrature& q = quad_[static_cast<std::size_t>(e.order)];
+      if (e.order == 1 || !q.xi.empty()) continue;
+      gaussLegendreRule(std::max(ng, e.order + 1), q.xi, q.w);
+      q.N.resize(q.xi.size() * static_cast<std::size_t>(e.order + 1));
+      for (std::size_t k = 0; k < q.xi.size(); ++k) e.basis->testAt(q.xi[k], &q.N[k * (e.order + 1)]);
+    }
   }
   nodal_.resize(static_cast<std::size_t>(sys_.blades()));
   for (int m = 0; m < sys_.blades(); ++m)
-    nodal_[static_cast<std::size_t>(m)].assign(static_cast<std::size_t>(sys_.blade(m).elements() + 1),
+    nodal_[static_cast<std::size_t>(m)].assign(static_cast<std::size_t>(sys_.blade(m).model().tests()),
                                                Eigen::Matrix<double, 6, 1>::Zero());
 }
 
@@ -155,22 +165,49 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
     const double c = std::cos(psi), s = std::sin(psi);
     const auto& model = b.model();
     for (int i = 0; i < model.n; ++i) {
-      const auto& el = model.el[i];
-      const Eigen::Matrix3d C = b.elementRotation(x, i) * el.Cab;
-      Eigen::Matrix<double, 6, 1> fm, ph;
-      fm << x.segment<3>(BeamSystem::elementState(i, 2)), x.segment<3>(BeamSystem::elementState(i, 3));
-      ph << x.segment<3>(BeamSystem::elementState(i, 4)), x.segment<3>(BeamSystem::elementState(i, 5));
-      const Eigen::Matrix<double, 6, 1> gk = el.S * fm, vw = el.Minv * ph;
-      const Eigen::Vector3d axis = Eigen::Vector3d::UnitX() + gk.head<3>();
-      const Eigen::Vector3d u = x.segment<3>(BeamSystem::elementState(i, 0));
-      // pitch rate of the section relative to the rotating frame a (about B1): Ω_B1 − (C^T ω a3)_1
-      const double pitch_rate = a.pitch_rate_terms ? vw(3) - C(2, 0) * omega : 0.0;
-      for (int g = 0; g < ng; ++g) {
-        const double xi = gx[ng - 1][g];
+      const BeamElementSpan& el = model.el[i];
+      const int p = el.order, f = el.first_point;
+      // Order 1: the element-centre states, extrapolated rigidly to the Gauss points (the seed's element).
+      Eigen::Matrix3d C0 = Eigen::Matrix3d::Identity();
+      Eigen::Matrix<double, 6, 1> vw0 = Eigen::Matrix<double, 6, 1>::Zero();
+      Eigen::Vector3d axis0 = Eigen::Vector3d::UnitX(), u0 = Eigen::Vector3d::Zero();
+      if (p == 1) {
+        const auto& q = model.pt[f];
+        C0 = b.pointRotation(x, f) * q.Cab;
+        Eigen::Matrix<double, 6, 1> fm, ph;
+        fm << x.segment<3>(BeamSystem::pointState(f, 2)), x.segment<3>(BeamSystem::pointState(f, 3));
+        ph << x.segment<3>(BeamSystem::pointState(f, 4)), x.segment<3>(BeamSystem::pointState(f, 5));
+        const Eigen::Matrix<double, 6, 1> gk = q.S * fm;
+        vw0 = q.Minv * ph;
+        axis0 = Eigen::Vector3d::UnitX() + gk.head<3>();
+        u0 = x.segment<3>(BeamSystem::pointState(f, 0));
+      }
+      const AeroQuadrature* Q = p == 1 ? nullptr : &quad_[static_cast<std::size_t>(p)];
+      const int nq = p == 1 ? ng : static_cast<int>(Q->xi.size());
+      for (int g = 0; g < nq; ++g) {
+        const double xi = p == 1 ? gx[ng - 1][g] : Q->xi[static_cast<std::size_t>(g)];
         const double xg = model.node_x[i] + xi * el.h, rg = model.root_radius + xg;
         if (rg < a.root_cutout_m) continue;
-        const double dx = xg - el.x_centre;
-        const Eigen::Vector3d Vg = vw.head<3>() + vw.tail<3>().cross(axis * dx);
+        Eigen::Matrix3d C, Tg = Eigen::Matrix3d::Identity();
+        Eigen::Vector3d Vg, Wg, ra;
+        if (p == 1) {
+          const double dx = xg - el.x_centre;
+          C = C0;
+          Vg = vw0.head<3>() + vw0.tail<3>().cross(axis0 * dx);
+          Wg = vw0.tail<3>();
+          ra = model.pt[f].r0 + u0 + C * (axis0 * dx);
+          // the section at the Gauss point carries its own pretwist: frame g = B rotated about B1 by
+          // Δβ = twist(r_g) − twist(r_centre) (the element's frame B has the centre's twist)
+          Tg = gauss_twist_[static_cast<std::size_t>(i * ng + g)];
+        } else {
+          const BeamSystem::FieldSample fs = b.fieldAt(x, i, xi);
+          C = fs.C;  // with the pretwist at ξ
+          Vg = fs.V;
+          Wg = fs.W;
+          ra = fs.r0 + fs.u;
+        }
+        // pitch rate of the section relative to the rotating frame a (about B1): Ω_B1 − (C^T ω a3)_1
+        const double pitch_rate = a.pitch_rate_terms ? Wg(0) - C(2, 0) * omega : 0.0;
         const double rbar = rg / R_;
         const double lam = inducedInflow(rbar, psi) + freeStreamInflow();
         const Eigen::Vector3d vH(flight_.advance_ratio * tipspeed, 0.0, -lam * tipspeed);
@@ -181,9 +218,6 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
           const Eigen::Vector3d wa = C * w;
           F = prandtlTipLoss(rotor_.blades, rbar, std::atan2(-wa(2), std::max(-wa(1), 1e-12)));
         }
-        // the section at the Gauss point carries its own pretwist: frame g = B rotated about B1 by
-        // Δβ = twist(r_g) − twist(r_centre) (the element's frame B has the centre's twist)
-        const Eigen::Matrix3d& Tg = gauss_twist_[static_cast<std::size_t>(i * ng + g)];
         const auto sl = sectionAirloads(
             Tg.transpose() * w, rho, sound, chordAt(rg), a.ac_offset_m, F,
             [this, rg](double al, double ma, double& cl, double& cd, double& cm) {
@@ -192,19 +226,26 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
             pitch_rate);
         const Eigen::Vector3d fB = Tg * sl.force_B, mB = Tg * sl.moment_B;
         const Eigen::Vector3d fa = C * fB, ma = C * mB;
-        const double wgt = gw[ng - 1][g] * el.h;
-        nodal[static_cast<std::size_t>(i)].head<3>() += wgt * (1 - xi) * fa;
-        nodal[static_cast<std::size_t>(i)].tail<3>() += wgt * (1 - xi) * ma;
-        nodal[static_cast<std::size_t>(i + 1)].head<3>() += wgt * xi * fa;
-        nodal[static_cast<std::size_t>(i + 1)].tail<3>() += wgt * xi * ma;
+        const double wgt = (p == 1 ? gw[ng - 1][g] : Q->w[static_cast<std::size_t>(g)]) * el.h;
+        if (p == 1) {
+          nodal[static_cast<std::size_t>(i)].head<3>() += wgt * (1 - xi) * fa;
+          nodal[static_cast<std::size_t>(i)].tail<3>() += wgt * (1 - xi) * ma;
+          nodal[static_cast<std::size_t>(i + 1)].head<3>() += wgt * xi * fa;
+          nodal[static_cast<std::size_t>(i + 1)].tail<3>() += wgt * xi * ma;
+        } else {
+          for (int k = 0; k <= p; ++k) {  // ∫ N_k f dx onto the element's test functions
+            const double nk = wgt * Q->N[static_cast<std::size_t>(g * (p + 1) + k)];
+            nodal[static_cast<std::size_t>(f + k)].head<3>() += nk * fa;
+            nodal[static_cast<std::size_t>(f + k)].tail<3>() += nk * ma;
+          }
+        }
         // totals in H: position of the section in a, forces rotated by R_z(ψ_m)
-        const Eigen::Vector3d ra = el.r0 + u + C * (axis * dx);
         const Eigen::Vector3d fH(c * fa(0) - s * fa(1), s * fa(0) + c * fa(1), fa(2));
         const Eigen::Vector3d mH(c * ma(0) - s * ma(1), s * ma(0) + c * ma(1), ma(2));
         const Eigen::Vector3d rH(c * ra(0) - s * ra(1), s * ra(0) + c * ra(1), ra(2));
         F_H += wgt * fH;
         M_H += wgt * (mH + rH.cross(fH));
-        sec_power -= wgt * (fB.dot(Vg) + mB.dot(vw.tail<3>()));
+        sec_power -= wgt * (fB.dot(Vg) + mB.dot(Wg));
         if (record) {
           SectionRecord rec;
           rec.blade = m + 1;

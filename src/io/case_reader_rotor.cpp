@@ -181,7 +181,7 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
 
 void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radius_node, double radius,
                        BladeSpec& b) const {
-  const MapView m = map(t, path, {"root_radius_m", "length_m", "elements", "twist", "sections"});
+  const MapView m = map(t, path, {"root_radius_m", "length_m", "elements", "order", "twist", "sections"});
   b.root_radius_m = numberOr(m, "root_radius_m", 0.0, kNonNegative);
   const Tree* length_node = m.get("length_m");
   if (length_node) b.length_m = number(*length_node, m.at("length_m"), kPositive);
@@ -199,10 +199,20 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
   } else if (!length_node) {
     fail(t, m.at("length_m"), "missing required key 'length_m'", "length_m > 0 (m), or rotor.radius_m");
   }
-  b.elements = static_cast<int>(
-      integer(m.need("elements", "elements: the number of beam elements, an integer in [1, 100000]"),
-              m.at("elements"),
-              ICheck{[](long long v) { return v >= 1 && v <= kMaxElements; }, "an integer in [1, 100000]"}));
+  // The discretization: elements × order (structure/beam_element_basis.hpp); both have defaults
+  // (model/blade.hpp, chosen by the work–precision measurement in docs/theory.md).
+  if (const Tree* e = m.get("elements"))
+    b.elements = static_cast<int>(integer(
+        *e, m.at("elements"),
+        ICheck{[](long long v) { return v >= 1 && v <= kMaxElements; }, "an integer in [1, 100000]"}));
+  if (const Tree* o = m.get("order")) {
+    b.order = static_cast<int>(
+        integer(*o, m.at("order"), ICheck{[](long long v) { return v >= 1 && v <= 16; }, "an integer in [1, 16]"}));
+    if (static_cast<long long>(b.order) * b.elements > kMaxElements)
+      fail(*o, m.at("order"), "too many beam points: elements x order = " + std::to_string(b.elements) + " x " +
+               std::to_string(b.order),
+           "elements x order <= 100000");
+  }
 
   BeamRange beam;
   beam.r0 = b.root_radius_m;

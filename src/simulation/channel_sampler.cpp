@@ -32,7 +32,18 @@ void stationState(const BeamSystem& sys, const Eigen::VectorXd& x, double r, Eig
                   Eigen::Vector3d& F, Eigen::Vector3d& M) {
   const auto& m = sys.model();
   const double xb = r - m.root_radius;
-  auto centre = [&](int i, int g) { return Eigen::Vector3d(x.segment<3>(BeamSystem::elementState(i, g))); };
+  if (m.max_order > 1) {  // the element's polynomial fields at the station
+    int e;
+    double xi;
+    m.locate(xb, e, xi);
+    const BeamSystem::FieldSample fs = sys.fieldAt(x, e, xi);
+    u = fs.u;
+    F = fs.F;
+    M = fs.M;
+    return;
+  }
+  // order 1: linear between the element centres (the states are constant per element)
+  auto centre = [&](int i, int g) { return Eigen::Vector3d(x.segment<3>(BeamSystem::pointState(i, g))); };
   if (m.n == 1 || xb <= m.el[0].x_centre) {
     const int j = m.n > 1 ? 1 : 0;
     const double w = m.n > 1 ? (xb - m.el[0].x_centre) / (m.el[1].x_centre - m.el[0].x_centre) : 0.0;
@@ -176,12 +187,12 @@ void ChannelSampler::sample(const MultiBladeSystem& rotor, double t, const Eigen
       const double v[9] = {t, psi, bl, F(0), F(1), F(2), M(0), M(1), M(2)};
       emit(*root_, v, store);
     }
-    for (int i = 0; i < m.n; ++i) {
-      const Eigen::Vector3d u = x.segment<3>(BeamSystem::elementState(i, 0));
-      const Eigen::Vector3d th = outputParameters(sys.elementRotation(x, i), clipped_);
-      const Eigen::Vector3d F = x.segment<3>(BeamSystem::elementState(i, 2));
-      const Eigen::Vector3d M = x.segment<3>(BeamSystem::elementState(i, 3));
-      const double v[17] = {t,     psi,  bl,   double(i + 1), m.el[i].r_centre,
+    for (int i = 0; i < m.points(); ++i) {  // the Gauss points (order 1: the element centres)
+      const Eigen::Vector3d u = x.segment<3>(BeamSystem::pointState(i, 0));
+      const Eigen::Vector3d th = outputParameters(sys.pointRotation(x, i), clipped_);
+      const Eigen::Vector3d F = x.segment<3>(BeamSystem::pointState(i, 2));
+      const Eigen::Vector3d M = x.segment<3>(BeamSystem::pointState(i, 3));
+      const double v[17] = {t,     psi,  bl,   double(m.pt[i].element + 1), m.pt[i].r,
                             u(0),  u(1), u(2), th(0),         th(1),
                             th(2), F(0), F(1), F(2),          M(0),
                             M(1),  M(2)};

@@ -293,7 +293,8 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
       }
     };
     records(nominal, omega, false);
-    // mode_shapes: element-centre u and rotation parameters (real part, largest displacement = 1)
+    // mode_shapes: u and rotation parameters at the Gauss points (order 1: the element centres; real part,
+    // largest displacement = 1)
     ChannelTable& shapes = res.channels.add(ChannelTable(
         "mode_shapes", {"mode", "element", "r_m", "u1_m", "u2_m", "u3_m", "rot1", "rot2", "rot3"}, 2, 0));
     shapes.setDigits(9);  // shapes are normalised: 9 significant digits
@@ -301,12 +302,12 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
     for (std::size_t k = 0; k < nominal.modes.size(); ++k) {
       const auto& sh = nominal.modes[k].shape;
       double umax = 0;
-      for (int i = 0; i < bm.n; ++i)
-        umax = std::max(umax, sh.segment<3>(BeamSystem::elementState(i, 0)).cwiseAbs().maxCoeff());
-      for (int i = 0; i < bm.n; ++i) {
-        const int o = BeamSystem::elementState(i, 0);
+      for (int i = 0; i < bm.points(); ++i)
+        umax = std::max(umax, sh.segment<3>(BeamSystem::pointState(i, 0)).cwiseAbs().maxCoeff());
+      for (int i = 0; i < bm.points(); ++i) {
+        const int o = BeamSystem::pointState(i, 0);
         const double sc = umax > 0 ? 1.0 / umax : 1.0;
-        shapes.append({double(k + 1), double(i + 1), bm.el[i].r_centre, sc * sh(o).real(),
+        shapes.append({double(k + 1), double(bm.pt[i].element + 1), bm.pt[i].r, sc * sh(o).real(),
                        sc * sh(o + 1).real(), sc * sh(o + 2).real(), sc * sh(o + 3).real(),
                        sc * sh(o + 4).real(), sc * sh(o + 5).real()});
       }

@@ -14,8 +14,7 @@ void BeamModel::locate(double x, int& element, double& xi) const {
   xi = std::clamp((x - node_x[element]) / h, 0.0, 1.0);
 }
 
-double twistAt(const BladeSpec& blade, double r) {
-  const auto& t = blade.twist;
+double twistAt(const std::vector<TwistStation>& t, double r) {
   if (t.empty()) return 0.0;
   if (r <= t.front().r_m) return t.front().twist_rad;
   if (r >= t.back().r_m) return t.back().twist_rad;
@@ -67,29 +66,57 @@ BeamModel buildBeamModel(const BladeSpec& blade, double precone_rad) {
   m.precone = precone_rad;
   const Eigen::Matrix3d pc = preconeRotation(precone_rad);
   m.n = blade.elements;
+  if (m.n < 1) throw std::invalid_argument("a beam needs at least one element");
   m.root_radius = blade.root_radius_m;
   m.length = blade.length_m;
+  m.twist = blade.twist;
   const double h = m.length / m.n;
+  const BeamElementBasis& basis = beamElementBasis(blade.order);
+  m.max_order = blade.order;
   m.el.resize(m.n);
   m.node_x.resize(m.n + 1);
   for (int j = 0; j <= m.n; ++j) m.node_x[j] = j * h;
   for (int i = 0; i < m.n; ++i) {
     auto& e = m.el[i];
+    e.x_left = m.node_x[i];
     e.h = h;
     e.x_centre = (i + 0.5) * h;
     e.r_centre = m.root_radius + e.x_centre;
-    e.r0 = pc * Eigen::Vector3d(e.r_centre, 0.0, 0.0);
-    e.Cab = pc * twistFrame(twistAt(blade, e.r_centre));
-    sectionAt(blade, e.r_centre, e.S, e.Mass);
-    e.Minv = e.Mass.inverse();
-    Matrix6d K = e.S.inverse();
-    m.max_bending_stiffness = std::max({m.max_bending_stiffness, K(3, 3), K(4, 4), K(5, 5)});
-    m.max_mass_per_length = std::max(m.max_mass_per_length, e.Mass(0, 0));
+    e.order = blade.order;
+    e.first_point = static_cast<int>(m.pt.size());
+    e.basis = &basis;
+    for (int g = 0; g < e.order; ++g) {
+      BeamPointProps q;
+      q.element = i;
+      q.local = g;
+      q.xi = basis.xi(g);
+      q.weight = basis.weight(g);
+      q.h = h;
+      q.length = q.weight * h;
+      q.x = (i + q.xi) * h;  // (i + ½) h for order 1, exactly the seed's element centre
+      q.r = m.root_radius + q.x;
+      q.r0 = pc * Eigen::Vector3d(q.r, 0.0, 0.0);
+      q.Cab = pc * twistFrame(twistAt(blade, q.r));
+      sectionAt(blade, q.r, q.S, q.Mass);
+      q.Minv = q.Mass.inverse();
+      const Matrix6d K = q.S.inverse();
+      m.max_bending_stiffness = std::max({m.max_bending_stiffness, K(3, 3), K(4, 4), K(5, 5)});
+      m.max_mass_per_length = std::max(m.max_mass_per_length, q.Mass(0, 0));
+      m.pt.push_back(q);
+    }
   }
   m.Cab_root = pc * twistFrame(twistAt(blade, m.root_radius));
   m.Cab_tip = pc * twistFrame(twistAt(blade, m.root_radius + m.length));
   m.root_point = pc * Eigen::Vector3d(m.root_radius, 0.0, 0.0);
   return m;
+}
+
+Eigen::Matrix3d BeamModel::sectionFrame(double x) const {
+  return preconeRotation(precone) * twistFrame(twistAt(twist, root_radius + x));
+}
+
+Eigen::Vector3d BeamModel::sectionPosition(double x) const {
+  return preconeRotation(precone) * Eigen::Vector3d(root_radius + x, 0.0, 0.0);
 }
 
 }  // namespace rotorsim

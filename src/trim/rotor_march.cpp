@@ -38,7 +38,7 @@ RotorMarch::RotorMarch(MultiBladeSystem& sys, TimeIntegrator& integrator, RotorA
 }
 
 void RotorMarch::setUp() {
-  // configuration unknowns (u, θ of the elements and the tip, hinge angles), each over its scale
+  // configuration unknowns (u, θ of the points and the tip, hinge angles), each over its scale
   config_weight_ = Eigen::VectorXd::Zero(sys_.size());
   for (int m = 0; m < sys_.blades(); ++m) {
     const BeamSystem& b = sys_.blade(m);
@@ -46,7 +46,7 @@ void RotorMarch::setUp() {
     auto mark = [&](int i, int n) {
       for (int k = i; k < i + n; ++k) config_weight_(o + k) = 1.0 / b.colScale()(k);
     };
-    for (int i = 0; i < b.elements(); ++i) mark(BeamSystem::elementState(i, 0), 6);
+    for (int i = 0; i < b.points(); ++i) mark(BeamSystem::pointState(i, 0), 6);
     mark(b.tipDisplacement(), 6);
     if (const auto& r = b.articulatedRoot()) mark(b.hingeAngles(), r->n_hinges);
   }

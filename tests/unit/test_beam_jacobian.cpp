@@ -20,7 +20,7 @@ using namespace rotorsim::testing;
 
 namespace {
 
-BladeSpec twistedBlade(int n) {
+BladeSpec twistedBlade(int n, int order = 1) {
   Eigen::Matrix<double, 6, 1> k;
   k << 1e6, 5e5, 4e5, 50, 60, 1000;
   SectionStation s =
@@ -29,10 +29,19 @@ BladeSpec twistedBlade(int n) {
   s.compliance = s.stiffness.inverse();
   BladeSpec b = uniformBlade(1.0, n, s, 0.1);
   b.twist = {{0.1, 0.2}, {1.1, -0.3}};
+  b.order = order;
+  // a second, different section toward the tip: properties vary along the span inside the elements
+  SectionStation t = s;
+  t.r_m = 1.1;
+  t.stiffness *= 0.6;
+  t.stiffness(3, 3) *= 0.5;
+  t.compliance = t.stiffness.inverse();
+  t.mass *= 0.8;
+  b.sections = {s, t};
   return b;
 }
 
-BeamSystem makeSystem(int n, double omega) {
+BeamSystem makeSystem(int n, double omega, int order = 1) {
   std::vector<PointLoad> loads{tipLoad({1, 2, 5}, {0.1, 0.3, -0.2}, LoadFrame::B),
                                tipLoad({0, 0, 3}, {0, 1, 0})};
   PointLoad mid = tipLoad({0.5, -1, 2}, {0.2, 0, 0.1}, LoadFrame::B);
@@ -44,7 +53,7 @@ BeamSystem makeSystem(int n, double omega) {
   d.r_m = {0.1, 1.1};
   d.values = {(Eigen::Matrix<double, 6, 1>() << 0.1, 0.2, 3, 0.05, 0.01, 0).finished(),
               (Eigen::Matrix<double, 6, 1>() << 0.3, -0.2, 5, -0.05, 0.02, 0.01).finished()};
-  return BeamSystem(buildBeamModel(twistedBlade(n)), omega, TimeFunction{}, loads, {d});
+  return BeamSystem(buildBeamModel(twistedBlade(n, order), 0.05), omega, TimeFunction{}, loads, {d});
 }
 
 void checkAgainstFiniteDifferences(BeamSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
@@ -66,21 +75,25 @@ void checkAgainstFiniteDifferences(BeamSystem& sys, const Eigen::VectorXd& x, co
 }  // namespace
 
 TEST_CASE("Beam Jacobian = finite differences, steady form (c = 0) in a rotating frame", "[unit]") {
-  BeamSystem sys = makeSystem(4, 12.0);
+  const int order = GENERATE(1, 2, 4);
+  INFO("order " << order);
+  BeamSystem sys = makeSystem(order == 1 ? 4 : 2, 12.0, order);
   std::srand(11);
   const Eigen::VectorXd x = 0.4 * Eigen::VectorXd::Random(sys.size());
   checkAgainstFiniteDifferences(sys, x, Eigen::VectorXd::Zero(sys.size()), 0.0);
 }
 
 TEST_CASE("Beam Jacobian = finite differences, transient form (c = 3/(2 dt)), rebased references", "[unit]") {
-  BeamSystem sys = makeSystem(4, 12.0);
+  const int order = GENERATE(1, 3, 6);
+  INFO("order " << order);
+  BeamSystem sys = makeSystem(order == 1 ? 4 : 2, 12.0, order);
   std::srand(12);
   Eigen::VectorXd x = 0.4 * Eigen::VectorXd::Random(sys.size());
   // move every reference off the identity, as after large rotations
   std::vector<Eigen::VectorXd*> none;
   Eigen::VectorXd big = x;
-  for (int i = 0; i < sys.elements(); ++i)
-    big.segment<3>(BeamSystem::elementState(i, 1)) << 0.8, -0.3 * i, 0.6;
+  for (int i = 0; i < sys.points(); ++i)
+    big.segment<3>(BeamSystem::pointState(i, 1)) << 0.8, -0.3 * sys.model().pt[i].element, 0.6;
   big.segment<3>(sys.tipRotation()) << 0.9, -1.0, 0.6;
   sys.rebase(big, none, 0.1);
   REQUIRE(sys.references()[0].isApprox(Eigen::Matrix3d::Identity()) == false);
@@ -88,12 +101,13 @@ TEST_CASE("Beam Jacobian = finite differences, transient form (c = 3/(2 dt)), re
   checkAgainstFiniteDifferences(sys, x, xd, 1500.0);
 }
 
-TEST_CASE("Beam element Jacobian = automatic differentiation of the element kernel", "[unit]") {
+TEST_CASE("Beam point Jacobian = automatic differentiation of the point kernel", "[unit]") {
   using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
-  const BeamModel m = buildBeamModel(twistedBlade(3));
-  const auto& p = m.el[1];
+  const int order = GENERATE(1, 3, 6);
+  const BeamModel m = buildBeamModel(twistedBlade(3, order), 0.05);
+  const auto& p = m.pt[static_cast<std::size_t>(m.points() / 2)];
   const Eigen::Matrix3d rbar = rodrigues::rotation<double>(Eigen::Vector3d(0.3, -0.5, 0.2));
-  std::srand(5);
+  std::srand(5 + order);
   BeamElementStates<double> s;
   s.u = Eigen::Vector3d::Random() * 0.2;
   s.th = Eigen::Vector3d::Random();
@@ -124,38 +138,46 @@ TEST_CASE("Beam element Jacobian = automatic differentiation of the element kern
   seed(s.M, s.M, 9, 0, a.M, nullptr);
   seed(s.P, s.dP, 12, c, a.P, &a.dP);
   seed(s.H, s.dH, 15, c, a.H, &a.dH);
-  const auto o = beamElementResidual<AD>(p, rbar, a, omega);
-  BeamElementJacobian jac;
-  beamElementJacobian(p, rbar, s, omega, c, jac);
-  const Vec3<AD>* rows[kRows] = {&o.force_m,  &o.moment_m, &o.pos_m, &o.rot_m, &o.force_p,
-                                 &o.moment_p, &o.pos_p,    &o.rot_p, &o.fP,    &o.fH};
-  for (int row = 0; row < kRows; ++row) {
+  const auto o = beamPointResidual<AD>(p, rbar, a, omega);
+  BeamPointJacobian jac;
+  beamPointJacobian(p, rbar, s, omega, c, jac);
+  auto compare = [&](const Vec3<AD>& out, bool (*used)(int, int), int row,
+                     const std::array<Mat3<double>, kCols>& an_row, const char* what) {
     Eigen::Matrix<double, 3, 18> ad;
-    for (int i = 0; i < 3; ++i) ad.row(i) = (*rows[row])(i).derivatives().transpose();
+    for (int i = 0; i < 3; ++i) ad.row(i) = out(i).derivatives().transpose();
     const double scale = std::max(1.0, ad.cwiseAbs().maxCoeff());
     for (int col = 0; col < kCols; ++col) {
-      const Eigen::Matrix3d an = beamElementBlockUsed(row, col) ? jac.J[row][col] : Eigen::Matrix3d::Zero();
-      INFO("row block " << row << " col block " << col << "\nanalytic\n"
-                        << an << "\nAD\n"
-                        << ad.middleCols<3>(3 * col));
+      const Eigen::Matrix3d an = used(row, col) ? an_row[col] : Eigen::Matrix3d::Zero();
+      INFO(what << " row " << row << " col block " << col << " order " << order << "\nanalytic\n"
+                << an << "\nAD\n"
+                << ad.middleCols<3>(3 * col));
       CHECK((an - ad.middleCols<3>(3 * col)).cwiseAbs().maxCoeff() <= 1e-10 * scale);
     }
+  };
+  for (int r = 0; r < kWeakRows; ++r) {
+    compare(o.flux[r], [](int q, int c2) { return beamFluxUsed(q, c2); }, r, jac.flux[r], "flux");
+    compare(o.source[r], [](int q, int c2) { return beamSourceUsed(q, c2); }, r, jac.source[r], "source");
   }
+  compare(o.fP, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFP, jac.velocity[kFP], "f_P");
+  compare(o.fH, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFH, jac.velocity[kFH], "f_H");
 }
 
 TEST_CASE("A rigid-body rotation of the undeformed beam gives zero strain residual", "[unit]") {
-  // u_i = (R − Δ) r0_i, θ_i = θ_R, F = M = 0: the compatibility rows of interior nodes vanish exactly.
-  BeamSystem sys(buildBeamModel(twistedBlade(5)), 0.0, TimeFunction{}, {}, {});
+  // u_i = (R − Δ) r0_i, θ_i = θ_R, F = M = 0: the compatibility rows of interior test functions vanish (to
+  // round-off: the weights of the higher orders are not exact binary fractions).
+  const int order = GENERATE(1, 2, 5);
+  BeamSystem sys(buildBeamModel(twistedBlade(5, order)), 0.0, TimeFunction{}, {}, {});
   const Eigen::Vector3d th(0.4, -0.7, 1.2);
   const Eigen::Matrix3d R = rodrigues::rotation<double>(th);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.size()), r(sys.size());
   const auto& m = sys.model();
-  for (int i = 0; i < m.n; ++i) {
-    x.segment<3>(BeamSystem::elementState(i, 0)) = (R - Eigen::Matrix3d::Identity()) * m.el[i].r0;
-    x.segment<3>(BeamSystem::elementState(i, 1)) = th;
+  for (int i = 0; i < m.points(); ++i) {
+    x.segment<3>(BeamSystem::pointState(i, 0)) = (R - Eigen::Matrix3d::Identity()) * m.pt[i].r0;
+    x.segment<3>(BeamSystem::pointState(i, 1)) = th;
   }
   sys.evaluate(0.0, x, Eigen::VectorXd::Zero(sys.size()), 0.0, r, false);
-  for (int j = 1; j < m.n; ++j) {
+  for (int j = 1; j < m.points(); ++j) {
+    INFO("order " << order << " test function " << j);
     CHECK(r.segment<3>(3 * (6 * j + 2)).norm() < 1e-14);
     CHECK(r.segment<3>(3 * (6 * j + 3)).norm() < 1e-14);
   }
@@ -190,7 +212,9 @@ TEST_CASE("Beam Jacobian = finite differences with the hinge and pitch-link unkn
   ctl.collective_rad = 0.1;
   ctl.cyclic_cos_rad = 0.03;
   ctl.cyclic_sin_rad = -0.02;
-  c.rotor.blade = twistedBlade(4);
+  const int order = GENERATE(1, 4);
+  INFO("order " << order);
+  c.rotor.blade = twistedBlade(order == 1 ? 4 : 2, order);
   c.rotor.blade.root_radius_m = 0.1;
   const auto rotor = makeRotor(RotorModel::fromCase(c), c.rotor.omega_rad_s);
   BeamSystem& sys = rotor->blade(0);

@@ -217,7 +217,7 @@ namespace {
 /// forces behave as index-2/3 variables).
 Eigen::VectorXd kinematicMask(const BeamSystem& sys) {
   Eigen::VectorXd m = Eigen::VectorXd::Zero(sys.size());
-  for (int i = 0; i < sys.elements(); ++i) m.segment<6>(BeamSystem::elementState(i, 0)).setOnes();
+  for (int i = 0; i < sys.elements(); ++i) m.segment<6>(BeamSystem::pointState(i, 0)).setOnes();
   return m;
 }
 

@@ -116,7 +116,7 @@ TEST_CASE("Unknown map: components own slices of their own size", "[unit]") {
   CHECK(map.sliceOf(b.linkTension()).size == 1);
   CHECK(b.unknownName(b.linkTension()) == "pitch link tension");
   CHECK(b.unknownName(b.hingeAngles() + 1) == "lag hinge angle");
-  CHECK(b.unknownName(BeamSystem::elementState(1, 1) + 1) == "element 2 theta2");
+  CHECK(b.unknownName(BeamSystem::pointState(1, 1) + 1) == "element 2 theta2");
   CHECK(rotor->size() == 3 * b.size() + 3);
   CHECK(rotor->unknownName(rotor->size() - 1) == "swashplate tilt_s");
   CHECK(rotor->unknownName(rotor->offset(2) + b.linkTension()) == "blade 3 pitch link tension");

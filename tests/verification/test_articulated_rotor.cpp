@@ -285,10 +285,10 @@ TEST_CASE("Propeller moment and feathering frequency of a torsionally elastic bl
   auto s = steady(c);
   BeamSystem& b = s.rotor->blade(0);
   double m_int = 0;
-  for (int i = 0; i < b.elements(); ++i) {
-    const Eigen::Matrix3d R = b.elementRotation(s.x, i);
+  for (int i = 0; i < b.points(); ++i) {
+    const Eigen::Matrix3d R = b.pointRotation(s.x, i);
     const double psi = std::atan2(R(2, 1), R(1, 1));
-    m_int += -omega * omega * dI * std::sin(psi) * std::cos(psi) * b.model().el[i].h;
+    m_int += -omega * omega * dI * std::sin(psi) * std::cos(psi) * b.model().pt[i].length;
   }
   const auto st = b.rootState(0.0, s.x, Eigen::VectorXd::Zero(b.size()));
   const double theta_root = s.x(b.hingeAngles() + 1);

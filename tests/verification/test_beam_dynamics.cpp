@@ -99,12 +99,12 @@ TEST_CASE("Free vibration: energy is conserved up to BDF2's numerical dissipatio
     Eigen::VectorXd x = sys.undeformedState(0.0);
     auto energy = [&](const Eigen::VectorXd& s) {
       double e = 0;
-      for (int i = 0; i < sys.elements(); ++i) {
-        const auto& el = sys.model().el[i];
+      for (int i = 0; i < sys.points(); ++i) {
+        const auto& el = sys.model().pt[i];
         Eigen::Matrix<double, 6, 1> fm, ph;
-        fm << s.segment<3>(BeamSystem::elementState(i, 2)), s.segment<3>(BeamSystem::elementState(i, 3));
-        ph << s.segment<3>(BeamSystem::elementState(i, 4)), s.segment<3>(BeamSystem::elementState(i, 5));
-        e += el.h * 0.5 * (fm.dot(el.S * fm) + ph.dot(el.Minv * ph));
+        fm << s.segment<3>(BeamSystem::pointState(i, 2)), s.segment<3>(BeamSystem::pointState(i, 3));
+        ph << s.segment<3>(BeamSystem::pointState(i, 4)), s.segment<3>(BeamSystem::pointState(i, 5));
+        e += el.length * 0.5 * (fm.dot(el.S * fm) + ph.dot(el.Minv * ph));
       }
       return e;
     };
@@ -147,7 +147,7 @@ TEST_CASE("Steady start is an equilibrium: the transient stays there without loa
   CHECK((x - x0).cwiseQuotient(sys.colScale()).cwiseAbs().maxCoeff() < 1e-9);
   // steady tension = ∫ μ Ω² (x + u1) dx (midpoint sum over elements with their stretched radius)
   double t = 0;
-  for (int i = 0; i < sys.elements(); ++i)
-    t += sys.model().el[i].h * 0.2 * 100.0 * (sys.model().el[i].x_centre + x(BeamSystem::elementState(i, 0)));
+  for (int i = 0; i < sys.points(); ++i)
+    t += sys.model().pt[i].length * 0.2 * 100.0 * (sys.model().pt[i].x + x(BeamSystem::pointState(i, 0)));
   CHECK(x(0) == Approx(t).epsilon(1e-4));
 }

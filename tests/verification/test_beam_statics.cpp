@@ -106,9 +106,9 @@ TEST_CASE("Tip-moment roll-up to 72 degrees, a half and a full circle", "[verifi
     CHECK(std::abs(u(1)) < 1e-12);
     const Eigen::Matrix3d Rexact = Eigen::AngleAxisd(phi, -Eigen::Vector3d::UnitY()).toRotationMatrix();
     CHECK((sys.tipRotationMatrix(s.x) - Rexact).norm() < 5e-3);
-    for (int i = 0; i < sys.elements(); ++i) {
-      const double xc = sys.model().el[i].x_centre;
-      const Eigen::Vector3d ui = s.x.segment<3>(BeamSystem::elementState(i, 0));
+    for (int i = 0; i < sys.points(); ++i) {
+      const double xc = sys.model().pt[i].x;
+      const Eigen::Vector3d ui = s.x.segment<3>(BeamSystem::pointState(i, 0));
       CHECK(std::abs(ui(0) - (rho * std::sin(xc / rho) - xc)) < 5e-3 * L);
       CHECK(std::abs(ui(2) - rho * (1 - std::cos(xc / rho))) < 5e-3 * L);
     }

@@ -88,7 +88,7 @@ Run runIda(double tol) {
   o.t_end = 1.0;
   o.output_dt = 0.01;
   o.error_mask = Eigen::VectorXd::Zero(sys.size());  // local error control on u, θ (ida_integrator.hpp)
-  for (int i = 0; i < sys.elements(); ++i) o.error_mask.segment<6>(BeamSystem::elementState(i, 0)).setOnes();
+  for (int i = 0; i < sys.elements(); ++i) o.error_mask.segment<6>(BeamSystem::pointState(i, 0)).setOnes();
   Run run;
   const auto t0 = std::chrono::steady_clock::now();
   const IdaResult r = integrateIda(sys, *lin, x, o, [&](long, double, const Eigen::VectorXd& s) {

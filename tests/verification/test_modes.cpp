@@ -155,7 +155,7 @@ TEST_CASE("Free decay of the transient solver matches the modal frequency and da
   NewtonSolver newton(sys, *lin, NewtonOptions{});
   const Eigen::VectorXd shape = modes[0].shape.real();
   double umax = 0;
-  for (int i = 0; i < n; ++i) umax = std::max(umax, std::abs(shape(BeamSystem::elementState(i, 0) + 2)));
+  for (int i = 0; i < n; ++i) umax = std::max(umax, std::abs(shape(BeamSystem::pointState(i, 0) + 2)));
   Eigen::VectorXd x = st0.x + (0.01 / umax) * shape;
   const double period = 2 * M_PI / w_modal;
   Bdf2Options bo;

@@ -1,14 +1,17 @@
-// BeamSystem: the clamped-root intrinsic beam in the rotating frame a as one DaeSystem.
+// BeamSystem: the clamped-root intrinsic beam in the rotating frame a as one DaeSystem, with elements of any
+// order (structure/beam_element.hpp, structure/beam_element_basis.hpp).
 //
-// Unknowns (seed eq. 11), in 3-vector groups:
-//   0: F̂_root  1: M̂_root  |  2+6i+{0..5}: u_i θ_i F_i M_i P_i H_i  |  6N+2: û_tip  6N+3: θ̂_tip
-// Equations, in 3-row groups: node j (0..N): 6j+{0 force, 1 moment, 2 position, 3 rotation};
-//   element i: 6i+4 (f_P), 6i+5 (f_H).
-//   force/moment rows:   Σ element end contributions + F̂/M̂ (root) − applied point and distributed loads
-//   position rows:       b⁺_{j−1} − b⁻_j   (root: û_root = 0 on the left; tip: û_tip on the right)
-//   rotation rows:       compose(a⁺_{j−1}, r_{j−1,j}) − a⁻_j
+// Unknowns (seed eq. 11), in 3-vector groups, with P = Σ_e p_e Gauss points (P = N for order 1):
+//   0: F̂_root  1: M̂_root  |  2+6k+{0..5}: u_k θ_k F_k M_k P_k H_k at point k  |  6P+2: û_tip  6P+3: θ̂_tip
+// Equations, in 3-row groups: test function j (0..P): 6j+{0 force, 1 moment, 2 position, 3 rotation};
+//   point k: 6k+4 (f_P), 6k+5 (f_H). Element e's test functions are j = first_point(e) + 0..p_e, the ends
+//   shared with the neighbours (for order 1 these are the nodes, exactly the seed's layout).
+//   force/moment rows:   Σ element contributions + F̂/M̂ (root) − applied point and distributed loads
+//   position rows:       Σ element contributions (root: û_root on the left; tip: −û_tip on the right)
+//   rotation rows:       element contributions in the chart of the element that owns the row; at an
+//                        element's right end: compose(A⁺_{e}, r_{e,e+1}) from the left element
 // The layout is an explicit UnknownMap (assembly/unknown_map.hpp): the beam core's slices (root force, root
-// moment, element 1..N, tip displacement, tip rotation) and then the slices of the root components
+// moment, point 1..P, tip displacement, tip rotation) and then the slices of the root components
 // (assembly/root_components.hpp), each with its own equations at the same indices:
 //   clamped:     ClampComponent (no unknowns; û_root = 0, R_root = Δ)
 //   articulated: HingeChainComponent (n_hinges angles q, hinge moment equations; the root position/rotation
@@ -16,9 +19,10 @@
 //                tension T, 1 unknown, the link equation).
 //
 // Large rotations: each element (and the tip) carries a reference rotation R̄ and θ parametrises
-// R = R(θ) R̄. After each converged step `rebase` moves any element whose |θ| exceeds a threshold onto a
-// new reference (R̄ ← R, θ ← 0), so Rodrigues parameters never approach their 180° singularity. Adjacent
-// references differ by r_{j−1,j} = param(R̄_{j−1} R̄_jᵀ); with all R̄ = Δ the equations are exactly the seed's.
+// R = R(θ) R̄ at all of its points. After each converged step `rebase` moves any element whose |θ| exceeds a
+// threshold at one of its points onto a new reference (R̄ ← R(θ(½)) R̄, θ_k ← compose(θ_k, −θ(½))), so
+// Rodrigues parameters never approach their 180° singularity. Adjacent references differ by
+// r_{j−1,j} = param(R̄_{j−1} R̄_jᵀ); with all R̄ = Δ the equations are exactly the seed's.
 #pragma once
 #include <memory>
 #include <optional>
@@ -55,8 +59,9 @@ public:
   /// The layout of the unknowns (named slices; names, scales and masks per unknown).
   const UnknownMap& unknownMap() const { return map_; }
 
-  /// Loads from another module (the aerodynamics), consistent nodal forces and moments in frame a, size
-  /// n + 1, held fixed during a Newton solve (loose coupling); multiplied by the load scale like all loads.
+  /// Loads from another module (the aerodynamics), consistent forces and moments ∫ N_j f dx in frame a per
+  /// test function j (size model().tests(); the nodes for order 1), held fixed during a Newton solve (loose
+  /// coupling); multiplied by the load scale like all loads.
   void setExternalNodalLoads(const std::vector<Eigen::Matrix<double, 6, 1>>& loads) { external_ = loads; }
   /// Continuation scales the applied loads; the spin rate stays (its centrifugal stiffening helps).
   void setContinuation(double lambda) override { setLoadScale(lambda); }
@@ -71,11 +76,13 @@ public:
 
   const BeamModel& model() const { return model_; }
   int elements() const { return model_.n; }
+  int points() const { return model_.points(); }
 
   // Offsets of the unknowns (the beam core's slices come first, in this fixed order).
   static constexpr int rootForce() { return 0; }
   static constexpr int rootMoment() { return 3; }
-  static constexpr int elementState(int i, int group) { return 6 + 18 * i + 3 * group; }
+  /// Group (0 u, 1 θ, 2 F, 3 M, 4 P, 5 H) of Gauss point k (model().pt[k]).
+  static constexpr int pointState(int k, int group) { return 6 + 18 * k + 3 * group; }
   int tipDisplacement() const { return tip_; }
   int tipRotation() const { return tip_ + 3; }
   int hingeAngles() const { return hinges_; }  // articulated only: q_1..q_{n_hinges}, else −1
@@ -102,13 +109,21 @@ public:
   /// Move elements with |θ| > threshold onto new references; re-express past states in them.
   /// Returns the number of references moved.
   int rebase(Eigen::VectorXd& x, const std::vector<Eigen::VectorXd*>& history, double threshold = 1.0);
-  /// Largest |θ| (relative parameter) over elements and tip: a Newton step leaving it large is suspect.
+  /// Largest |θ| (relative parameter) over points and tip: a Newton step leaving it large is suspect.
   double maxRelativeRotation(const Eigen::VectorXd& x) const;
 
-  /// Total rotation (relative to the undeformed section) of element i / of the tip section.
-  Eigen::Matrix3d elementRotation(const Eigen::VectorXd& x, int i) const;
+  /// Total rotation (relative to the undeformed section) at point k / of the tip section.
+  Eigen::Matrix3d pointRotation(const Eigen::VectorXd& x, int k) const;
   Eigen::Matrix3d tipRotationMatrix(const Eigen::VectorXd& x) const;
   const std::vector<Eigen::Matrix3d>& references() const { return rbar_; }
+  /// The fields of element e at local coordinate ξ (the polynomials through its Gauss points), with the
+  /// section's frame C^{aB} = R(θ(ξ)) R̄_e C^{ab}(ξ), its velocities [V; Ω] = M⁻¹[P; H] interpolated, and its
+  /// undeformed position. At a Gauss point these are the point's own values.
+  struct FieldSample {
+    Eigen::Vector3d u, theta, F, M, P, H, V, W, r0;
+    Eigen::Matrix3d C;
+  };
+  FieldSample fieldAt(const Eigen::VectorXd& x, int element, double xi) const;
   /// What unknown i is, for messages ("element 3 theta2", "lag hinge angle", "link tension").
   std::string unknownName(int i) const;
   /// Restore references saved from references() (a march snapshot); states saved with them stay valid.
@@ -140,7 +155,12 @@ private:
   void buildLayout();
   void buildPattern();
   void updateRelativeReferences();
-  BeamElementStates<double> gather(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, int i) const;
+  BeamElementStates<double> gather(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, int k) const;
+  /// Handle of element e's block (test function k, weak row r) × (its point g, column c).
+  const BlockHandle& weakHandle(int e, int k, int r, int g, int c) const {
+    const int p = model_.el[e].order;
+    return weak_h_[static_cast<std::size_t>(weak_first_[e] + ((k * kWeakRows + r) * p + g) * kCols + c)];
+  }
 
   BeamModel model_;
   double omega0_;
@@ -156,28 +176,35 @@ private:
   int tip_ = 0, hinges_ = -1, link_ = -1;
   mutable SwashplatePort port_;
   std::vector<std::unique_ptr<Component>> components_;
-  struct ElementHandles {
-    std::array<std::array<BlockHandle, kCols>, kRows> h;
-  };
-  std::vector<ElementHandles> eh_;
+  std::vector<BlockHandle> weak_h_;  // per element, (order + 1) × kWeakRows × order × kCols
+  std::vector<int> weak_first_;
+  std::vector<std::array<std::array<BlockHandle, kCols>, kVelocityRows>> vel_h_;  // per point
   BlockHandle h_root_force_, h_root_moment_, h_tip_pos_, h_tip_rot_, h_tip_follow_f_, h_tip_follow_m_;
   std::optional<ArticulatedRoot> root_;
   std::vector<Eigen::Matrix<double, 6, 1>> external_;
   double psi_offset_ = 0.0;
 
   // Precomputed load placement.
-  struct NodalWeight {
-    int node;
-    double w;
-  };
   struct PlacedPointLoad {
-    std::array<NodalWeight, 2> nodes;
-    int element = -1;  // for follower loads off the tip/root: the element whose rotation carries them
+    int element = -1;  // for loads off the tip/root: the element carrying them
+    std::vector<double> test;   // N_k(ξ), k = 0..p (onto test functions first_point + k)
+    std::vector<double> trial;  // ℓ_g(ξ): the rotation at the station, for follower loads
+    Eigen::Matrix3d Cab = Eigen::Matrix3d::Identity();  // undeformed frame at the station
     bool tip = false, root = false;
   };
   std::vector<PlacedPointLoad> placed_;
+  // Quadrature of distributed loads: order + 1 Gauss points per element (exact for N_k × linear loads).
+  struct LoadQuadrature {
+    int nq = 0;
+    std::vector<double> xi, w, N, L;  // N: nq × (p + 1), L (ℓ_g): nq × p
+  };
+  std::vector<LoadQuadrature> load_quad_;  // by order
   // Workspace (no allocation inside evaluate).
-  BeamElementJacobian ej_;
+  std::vector<BeamElementStates<double>> ws_states_;
+  std::vector<BeamPointOutputs<double>> ws_out_;
+  std::vector<BeamPointJacobian> ws_jac_;
+  std::vector<Eigen::Matrix<double, 6, 1>> ws_loads_;
+  std::vector<Eigen::Vector3d> ws_theta_;
 };
 
 }  // namespace rotorsim

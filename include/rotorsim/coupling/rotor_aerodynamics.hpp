@@ -85,7 +85,11 @@ private:
   RotorTotals totals_;
   std::vector<SectionRecord> records_;
   std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> nodal_;
-  std::vector<Eigen::Matrix3d> gauss_twist_;  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
+  std::vector<Eigen::Matrix3d> gauss_twist_;
+  struct AeroQuadrature {  // elements of order p > 1: points, weights and N_k at the points
+    std::vector<double> xi, w, N;
+  };
+  std::vector<AeroQuadrature> quad_;  // by order  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
   AirfoilDistribution airfoils_;              // one station for a single airfoil
   std::shared_ptr<InflowModel> inflow_;
 };

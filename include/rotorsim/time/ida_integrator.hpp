@@ -51,7 +51,7 @@ struct IdaOptions {
   bool calc_ic = false;  // IDACalcIC(IDA_YA_YDP_INIT): x holds the differential unknowns (differentialMask
                          // 1), IDA computes the algebraic ones and Ẋ; otherwise (x, Ẋ = 0) must be consistent
   // Unknowns in IDA's local error test (1) or not (0); empty: sys.differentialMask(). For BeamSystem use 1 on
-  // elementState(i, 0) and elementState(i, 1) (u, θ) of every element (see above). Algebraic unknowns and
+  // pointState(k, 0) and pointState(k, 1) (u, θ) of every point (see above). Algebraic unknowns and
   // masked-out ones still take part in the Newton convergence test.
   Eigen::VectorXd error_mask;
   enum class Linear { Project, SundialsKlu } linear = Linear::Project;
