@@ -156,7 +156,8 @@ void BeamSystem::buildPattern() {
   for (int k = 0; k < np; ++k)
     for (int r = 0; r < kVelocityRows; ++r)
       for (int c = 0; c < kCols; ++c)
-        if (beamVelocityUsed(r, c)) vel_h_[static_cast<std::size_t>(k)][r][c] = jac_.handle(6 * k + 4 + r, 2 + 6 * k + c);
+        if (beamVelocityUsed(r, c))
+          vel_h_[static_cast<std::size_t>(k)][r][c] = jac_.handle(6 * k + 4 + r, 2 + 6 * k + c);
   h_root_force_ = jac_.handle(0, 0);
   h_root_moment_ = jac_.handle(1, 1);
   h_tip_pos_ = jac_.handle(6 * np + 2, 6 * np + 2);
@@ -441,8 +442,7 @@ void BeamSystem::evaluate(double t, const Eigen::VectorXd& x, const Eigen::Vecto
           for (int qd = 0; qd < Q.nq; ++qd) {
             const Vec6 fq =
                 sampleDistributed(d, model_.root_radius + model_.node_x[e] + Q.xi[qd] * el.h, psi);
-            for (int k = 0; k <= p; ++k)
-              ws_loads_[k] += (Q.w[qd] * el.h * Q.N[qd * (p + 1) + k] * g) * fq;
+            for (int k = 0; k <= p; ++k) ws_loads_[k] += (Q.w[qd] * el.h * Q.N[qd * (p + 1) + k] * g) * fq;
           }
           if (follower) {
             const Eigen::Vector3d th = x.segment<3>(pointState(f, 1));

@@ -206,10 +206,11 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
         *e, m.at("elements"),
         ICheck{[](long long v) { return v >= 1 && v <= kMaxElements; }, "an integer in [1, 100000]"}));
   if (const Tree* o = m.get("order")) {
-    b.order = static_cast<int>(
-        integer(*o, m.at("order"), ICheck{[](long long v) { return v >= 1 && v <= 16; }, "an integer in [1, 16]"}));
+    b.order = static_cast<int>(integer(
+        *o, m.at("order"), ICheck{[](long long v) { return v >= 1 && v <= 16; }, "an integer in [1, 16]"}));
     if (static_cast<long long>(b.order) * b.elements > kMaxElements)
-      fail(*o, m.at("order"), "too many beam points: elements x order = " + std::to_string(b.elements) + " x " +
+      fail(*o, m.at("order"),
+           "too many beam points: elements x order = " + std::to_string(b.elements) + " x " +
                std::to_string(b.order),
            "elements x order <= 100000");
   }

@@ -192,10 +192,11 @@ void ChannelSampler::sample(const MultiBladeSystem& rotor, double t, const Eigen
       const Eigen::Vector3d th = outputParameters(sys.pointRotation(x, i), clipped_);
       const Eigen::Vector3d F = x.segment<3>(BeamSystem::pointState(i, 2));
       const Eigen::Vector3d M = x.segment<3>(BeamSystem::pointState(i, 3));
-      const double v[17] = {t,     psi,  bl,   double(m.pt[i].element + 1), m.pt[i].r,
-                            u(0),  u(1), u(2), th(0),         th(1),
-                            th(2), F(0), F(1), F(2),          M(0),
-                            M(1),  M(2)};
+      const double v[17] = {t,         psi,   bl,    double(m.pt[i].element + 1),
+                            m.pt[i].r, u(0),  u(1),  u(2),
+                            th(0),     th(1), th(2), F(0),
+                            F(1),      F(2),  M(0),  M(1),
+                            M(2)};
       emit(*span_, v, store);
     }
     for (double rr : layout_.stations_r_over_R) {

@@ -1,7 +1,7 @@
 // Independent reference for the cantilever elastica under a dead tip load P normal to the undeformed axis
 // (inextensible, unshearable; ../shared/reference §2 gives the same problem to 5 digits): the tangent angle
 // obeys EI θ'' = −P cos θ, θ(0) = 0, θ'(L) = 0, with x' = cos θ, w' = sin θ. Solved by shooting on θ'(0)
-// (secant iteration) with classical RK4 over 20000 steps: truncation ~1e-15, far below any tolerance used.
+// (bisection) with classical RK4 over 20000 steps: truncation ~1e-15, far below any tolerance used.
 #pragma once
 #include <array>
 #include <cmath>
@@ -34,16 +34,15 @@ inline ElasticaTip elasticaReference(double k /* P L² / EI */) {
     end = y;
     return y[1];  // θ'(1), to vanish
   };
+  // θ'(1) is −k at κ0 = 0 and ≥ 0 at κ0 = k (|θ''| ≤ k): bisection on [0, k], then the tip of that root
   std::array<double, 4> end{};
-  double k0 = 0.5 * k, k1 = 0.9 * k;  // root curvature lies in (0, k)
-  double f0 = integrate(k0, end), f1 = integrate(k1, end);
-  for (int it = 0; it < 60 && std::abs(f1) > 1e-14; ++it) {
-    const double k2 = k1 - f1 * (k1 - k0) / (f1 - f0);
-    k0 = k1;
-    f0 = f1;
-    k1 = k2;
-    f1 = integrate(k1, end);
+  double lo = 0.0, hi = k;
+  for (int it = 0; it < 64; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (integrate(mid, end) < 0.0 ? lo : hi) = mid;
   }
+  const double k1 = 0.5 * (lo + hi);
+  integrate(k1, end);
   ElasticaTip t;
   t.angle_rad = end[0];
   t.shortening_over_L = 1.0 - end[2];

@@ -155,11 +155,15 @@ TEST_CASE("Beam point Jacobian = automatic differentiation of the point kernel",
     }
   };
   for (int r = 0; r < kWeakRows; ++r) {
-    compare(o.flux[r], [](int q, int c2) { return beamFluxUsed(q, c2); }, r, jac.flux[r], "flux");
-    compare(o.source[r], [](int q, int c2) { return beamSourceUsed(q, c2); }, r, jac.source[r], "source");
+    compare(
+        o.flux[r], [](int q, int c2) { return beamFluxUsed(q, c2); }, r, jac.flux[r], "flux");
+    compare(
+        o.source[r], [](int q, int c2) { return beamSourceUsed(q, c2); }, r, jac.source[r], "source");
   }
-  compare(o.fP, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFP, jac.velocity[kFP], "f_P");
-  compare(o.fH, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFH, jac.velocity[kFH], "f_H");
+  compare(
+      o.fP, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFP, jac.velocity[kFP], "f_P");
+  compare(
+      o.fH, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFH, jac.velocity[kFH], "f_H");
 }
 
 TEST_CASE("A rigid-body rotation of the undeformed beam gives zero strain residual", "[unit]") {

@@ -186,7 +186,7 @@ private:
 
   // Precomputed load placement.
   struct PlacedPointLoad {
-    int element = -1;  // for loads off the tip/root: the element carrying them
+    int element = -1;           // for loads off the tip/root: the element carrying them
     std::vector<double> test;   // N_k(ξ), k = 0..p (onto test functions first_point + k)
     std::vector<double> trial;  // ℓ_g(ξ): the rotation at the station, for follower loads
     Eigen::Matrix3d Cab = Eigen::Matrix3d::Identity();  // undeformed frame at the station

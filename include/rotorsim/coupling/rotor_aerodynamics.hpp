@@ -89,8 +89,9 @@ private:
   struct AeroQuadrature {  // elements of order p > 1: points, weights and N_k at the points
     std::vector<double> xi, w, N;
   };
-  std::vector<AeroQuadrature> quad_;  // by order  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
-  AirfoilDistribution airfoils_;              // one station for a single airfoil
+  std::vector<AeroQuadrature>
+      quad_;  // by order  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
+  AirfoilDistribution airfoils_;  // one station for a single airfoil
   std::shared_ptr<InflowModel> inflow_;
 };
 

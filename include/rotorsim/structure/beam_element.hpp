@@ -10,10 +10,11 @@
 //             rotation  H⁻ᵀ(θ) R̄ C^{ab} κ                             (θ' = source)
 //   velocity rows:  f_P = C^{aB}V − ω×(r0 + u) − u̇,   f_H = H⁻¹(θ)(C^{aB}Ω − ω) − θ̇
 // An element's weak-form row for test function N_k (structure/beam_element_basis.hpp) is
-//   Σ_g w_g [dN_k/dξ(ξ_g) flux_g + h N_k(ξ_g) source_g]   (the strong forms (CF)' = source etc., integrated by
-// parts), with the boundary values F̂, M̂ (root) and û, θ̂ (tip) closing it; the velocity rows hold at each point.
-// For order 1 (N = 1 − ξ, ξ; midpoint rule) these are exactly the seed's element equations.
-// The Jacobian is analytic: every rotated vector uses ∂(R v)/∂θ = −(R v)~ H(θ).
+//   Σ_g w_g [dN_k/dξ(ξ_g) flux_g + h N_k(ξ_g) source_g]   (the strong forms (CF)' = source etc., integrated
+//   by
+// parts), with the boundary values F̂, M̂ (root) and û, θ̂ (tip) closing it; the velocity rows hold at each
+// point. For order 1 (N = 1 − ξ, ξ; midpoint rule) these are exactly the seed's element equations. The
+// Jacobian is analytic: every rotated vector uses ∂(R v)/∂θ = −(R v)~ H(θ).
 #pragma once
 #include <array>
 

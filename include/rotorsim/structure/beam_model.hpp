@@ -13,19 +13,19 @@ namespace rotorsim {
 
 /// A Gauss point of an element: where the beam's states live and its equations are sampled.
 struct BeamPointProps {
-  int element = 0;        // the element it belongs to
-  int local = 0;          // its index g within the element
-  double xi = 0.5;        // local coordinate in [0, 1]
-  double weight = 1.0;    // Gauss weight w_g (Σ_g w_g = 1 per element)
-  double h = 0.0;         // length of its element
-  double length = 0.0;    // span it represents, w_g h
-  double x = 0.0;         // beam coordinate (from the root)
-  double r = 0.0;         // radial station (root_radius + x)
-  Eigen::Vector3d r0;     // undeformed position in frame a
-  Eigen::Matrix3d Cab;    // undeformed section frame b, components in a
-  Matrix6d S;             // compliance: [γ; κ] = S [F; M]
-  Matrix6d Mass;          // [P; H] = Mass [V; Ω]
-  Matrix6d Minv;          // [V; Ω] = Minv [P; H]
+  int element = 0;      // the element it belongs to
+  int local = 0;        // its index g within the element
+  double xi = 0.5;      // local coordinate in [0, 1]
+  double weight = 1.0;  // Gauss weight w_g (Σ_g w_g = 1 per element)
+  double h = 0.0;       // length of its element
+  double length = 0.0;  // span it represents, w_g h
+  double x = 0.0;       // beam coordinate (from the root)
+  double r = 0.0;       // radial station (root_radius + x)
+  Eigen::Vector3d r0;   // undeformed position in frame a
+  Eigen::Matrix3d Cab;  // undeformed section frame b, components in a
+  Matrix6d S;           // compliance: [γ; κ] = S [F; M]
+  Matrix6d Mass;        // [P; H] = Mass [V; Ω]
+  Matrix6d Minv;        // [V; Ω] = Minv [P; H]
 };
 
 /// An element: its span, order and where its points and test functions start.
