@@ -43,7 +43,8 @@ bool GeneralizedAlphaStepper::step() {
   const NewtonResult nr = newton_.solve(t, z_, c, b_);
   stats_.newton_iterations += nr.iterations;
   stats_.factorizations += nr.factorizations;
-  if (nr.iterations > stats_.max_newton_iterations_per_step) stats_.max_newton_iterations_per_step = nr.iterations;
+  if (nr.iterations > stats_.max_newton_iterations_per_step)
+    stats_.max_newton_iterations_per_step = nr.iterations;
   if (nr.converged) x1_.noalias() = xn_ + (z_ - xn_) / af;
   if (!nr.converged || !sys_.stateAcceptable(x1_)) {
     failure_.step = n;

@@ -38,7 +38,9 @@ public:
   const Eigen::VectorXd& colScale() const override { return ones_; }
   const Eigen::VectorXd& differentialMask() const override { return mask_; }
 
-  Eigen::VectorXd exact(double t) const { return Eigen::Vector3d(std::cos(w_ * t), -w_ * std::sin(w_ * t), std::cos(w_ * t)); }
+  Eigen::VectorXd exact(double t) const {
+    return Eigen::Vector3d(std::cos(w_ * t), -w_ * std::sin(w_ * t), std::cos(w_ * t));
+  }
   Eigen::VectorXd exactRate(double t) const {
     return Eigen::Vector3d(-w_ * std::sin(w_ * t), -w_ * w_ * std::cos(w_ * t), -w_ * std::sin(w_ * t));
   }

@@ -72,7 +72,7 @@ TEST_CASE("Generalized-alpha: a stiff mode is damped by rho_inf per step", "[uni
     for (int i = 0; i < steps; ++i) REQUIRE(st.step());
     const double rate = std::pow(std::abs(st.rate()(0) / lambda), 1.0 / steps);  // ẏ decays like ρ∞^n
     if (rho == 0.0)
-      CHECK(rate < 0.1);  // eigenvalues O(|λh|^(−1/2)) at finite λh
+      CHECK(rate < 0.1);  // ρ = 0 is reached only at λh = −∞ (0.03 per step at λh = −1e6)
     else
       CHECK(rate == Approx(rho).epsilon(0.02));
   }

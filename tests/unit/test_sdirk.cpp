@@ -81,15 +81,17 @@ TEST_CASE("SDIRK tableaux: order conditions, stiff accuracy, L-stability", "[uni
     CHECK(sum([&](int i) { return b[i]; }) == Approx(1.0).margin(1e-12));
     CHECK(sum([&](int i) { return b[i] * c[i]; }) == Approx(1.0 / 2).margin(1e-12));
     CHECK(sum([&](int i) { return b[i] * c[i] * c[i]; }) == Approx(1.0 / 3).margin(1e-12));
-    CHECK(sum([&](int i) { return b[i] * ac(i, [&](int j) { return c[j]; }); }) == Approx(1.0 / 6).margin(1e-12));
+    CHECK(sum([&](int i) { return b[i] * ac(i, [&](int j) { return c[j]; }); }) ==
+          Approx(1.0 / 6).margin(1e-12));
     if (t.order >= 4) {
       CHECK(sum([&](int i) { return b[i] * c[i] * c[i] * c[i]; }) == Approx(1.0 / 4).margin(1e-12));
       CHECK(sum([&](int i) { return b[i] * c[i] * ac(i, [&](int j) { return c[j]; }); }) ==
             Approx(1.0 / 8).margin(1e-12));
       CHECK(sum([&](int i) { return b[i] * ac(i, [&](int j) { return c[j] * c[j]; }); }) ==
             Approx(1.0 / 12).margin(1e-12));
-      CHECK(sum([&](int i) { return b[i] * ac(i, [&](int j) { return ac(j, [&](int k) { return c[k]; }); }); }) ==
-            Approx(1.0 / 24).margin(1e-12));
+      CHECK(sum([&](int i) {
+              return b[i] * ac(i, [&](int j) { return ac(j, [&](int k) { return c[k]; }); });
+            }) == Approx(1.0 / 24).margin(1e-12));
     } else {  // a 3rd-order scheme must fail some 4th-order condition (the test can tell)
       CHECK(std::abs(sum([&](int i) { return b[i] * c[i] * c[i] * c[i]; }) - 0.25) +
                 std::abs(sum([&](int i) { return b[i] * ac(i, [&](int j) { return c[j] * c[j]; }); }) -
@@ -98,7 +100,8 @@ TEST_CASE("SDIRK tableaux: order conditions, stiff accuracy, L-stability", "[uni
     }
     // Stage order 2: Σ_j a_ij c_j = c_i²/2 for every stage.
     if (t.stage_order >= 2)
-      for (int i = 0; i < n; ++i) CHECK(ac(i, [&](int j) { return c[j]; }) == Approx(c[i] * c[i] / 2).margin(1e-12));
+      for (int i = 0; i < n; ++i)
+        CHECK(ac(i, [&](int j) { return c[j]; }) == Approx(c[i] * c[i] / 2).margin(1e-12));
     // L-stable: |R(iy)| ≤ 1 on the imaginary axis (A-stable: R has no poles in the left half plane,
     // 1/γ > 0) and R(z) → 0 as z → −∞.
     for (double y = 1e-3; y < 1e6; y *= 1.2) CHECK(std::abs(stability(t, {0.0, y})) <= 1.0 + 1e-12);

@@ -31,9 +31,11 @@ public:
     sys.acceptState(x, hist_);
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       const double xi = x0_(i), vi = xdot(i);
-      if (x(i) != xi || ym_(i) != xi - h * vi || yp_(i) != xi + h * vi) xdot(i) = (yp_(i) - ym_(i)) / (2.0 * h);
+      if (x(i) != xi || ym_(i) != xi - h * vi || yp_(i) != xi + h * vi)
+        xdot(i) = (yp_(i) - ym_(i)) / (2.0 * h);
     }
   }
+
 private:
   Eigen::VectorXd x0_, ym_, yp_;
   std::vector<Eigen::VectorXd*> hist_ = std::vector<Eigen::VectorXd*>(3, nullptr);

@@ -26,10 +26,10 @@ struct SdirkTableau {
   int stages = 0;               // s, the explicit first stage of an ESDIRK included
   bool explicit_first = false;  // ESDIRK: a_11 = 0
   int order = 0, stage_order = 0;
-  double gamma = 0.0;  // a_ii of the implicit stages
+  double gamma = 0.0;                                          // a_ii of the implicit stages
   std::array<std::array<double, kMaxStages>, kMaxStages> a{};  // lower triangular, row i: stage i
   std::array<double, kMaxStages> c{};                          // row sums of a
-  SdirkScheme starter = SdirkScheme::Sdirk3;                   // scheme for a step without ẋ_n (itself if SDIRK)
+  SdirkScheme starter = SdirkScheme::Sdirk3;  // scheme for a step without ẋ_n (itself if SDIRK)
 };
 
 /// The tableau of a scheme (built once; c = row sums of a).
