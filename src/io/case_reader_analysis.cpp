@@ -1,4 +1,4 @@
-// analysis: type, time step and end, integrator, Newton, modes, periodic, IDA settings.
+// analysis: type, time step and end, integrator, Newton, modes, periodic, IDA and generalized-α settings.
 #include "case_reader_detail.hpp"
 
 #include <cmath>
@@ -7,10 +7,10 @@ namespace rotorsim::case_reader_detail {
 
 void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   const Tree& t = top.need("analysis", "analysis: with at least type (static | transient)");
-  const MapView m =
-      map(t, "analysis",
-          {"type", "integrator", "dt_s", "steps_per_rev", "t_end_s", "revolutions", "newton", "initial_state",
-           "output_every", "linear_solver", "jacobian_update", "continuation", "modes", "ida", "periodic"});
+  const MapView m = map(t, "analysis",
+                        {"type", "integrator", "dt_s", "steps_per_rev", "t_end_s", "revolutions", "newton",
+                         "initial_state", "output_every", "linear_solver", "jacobian_update", "continuation",
+                         "modes", "ida", "generalized_alpha", "periodic"});
   AnalysisSpec& a = c.analysis;
   const Tree& type_node = m.need("type", "type: static | transient | modes | periodic | trim");
   const std::string type =
@@ -82,8 +82,25 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   }
 
   if (const Tree* n = m.get("integrator")) {
-    a.integrator = choice(*n, m.at("integrator"), {"bdf2", "ida"}) == "ida" ? AnalysisSpec::Integrator::Ida
-                                                                            : AnalysisSpec::Integrator::Bdf2;
+    using I = AnalysisSpec::Integrator;
+    const std::string name =
+        choice(*n, m.at("integrator"),
+               {"bdf2", "ida", "sdirk3", "esdirk3", "sdirk4", "esdirk4", "generalized_alpha"});
+    for (I i : {I::Bdf2, I::Ida, I::Sdirk3, I::Esdirk3, I::Sdirk4, I::Esdirk4, I::GeneralizedAlpha})
+      if (name == integratorName(i)) a.integrator = i;
+  }
+  if (const Tree* n = m.get("generalized_alpha")) {
+    if (a.integrator != AnalysisSpec::Integrator::GeneralizedAlpha)
+      fail(m.keyPos("generalized_alpha"), m.at("generalized_alpha"),
+           "generalized_alpha settings given but the integrator is not generalized_alpha",
+           "integrator: generalized_alpha");
+    const MapView gm = map(*n, m.at("generalized_alpha"), {"rho_inf"});
+    if (const Tree* r = gm.get("rho_inf")) {
+      const double v = number(*r, gm.at("rho_inf"));
+      if (!(v >= 0.0 && v <= 1.0))
+        fail(*r, gm.at("rho_inf"), "out of range: " + r->text, "a number in [0, 1]");
+      a.generalized_alpha.rho_inf = v;
+    }
   }
   if (const Tree* n = m.get("ida")) {
     if (a.integrator != AnalysisSpec::Integrator::Ida)

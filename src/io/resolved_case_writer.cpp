@@ -162,11 +162,12 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
                 "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
   o.line(1, "modes: {count: " + std::to_string(a.modes.count) +
                 ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) + "}");
-  o.line(1, std::string("integrator: ") + (a.integrator == AnalysisSpec::Integrator::Ida ? "ida" : "bdf2"));
+  o.line(1, std::string("integrator: ") + integratorName(a.integrator));
   o.line(1, "ida: {rtol: " + yamlDouble(a.ida.rtol) + ", atol: " + yamlDouble(a.ida.atol) +
                 ", max_order: " + std::to_string(a.ida.max_order) +
                 ", linear: " + (a.ida.linear == IdaSpec::Linear::Project ? "project" : "sundials_klu") +
                 ", calc_ic: " + boolName(a.ida.calc_ic) + "}");
+  o.line(1, "generalized_alpha: {rho_inf: " + yamlDouble(a.generalized_alpha.rho_inf) + "}");
   o.line(1, "dt_s: " + yamlDouble(a.dt_s));
   o.line(1, "t_end_s: " + yamlDouble(a.t_end_s));
   o.line(1, "newton: {tol: " + yamlDouble(a.newton.tol) + ", max_iter: " + std::to_string(a.newton.max_iter) +

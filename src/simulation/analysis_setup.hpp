@@ -17,7 +17,9 @@
 #include "rotorsim/solve/sparse_linear_solver.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/time/bdf2.hpp"
+#include "rotorsim/time/generalized_alpha.hpp"
 #include "rotorsim/time/ida_integrator.hpp"
+#include "rotorsim/time/sdirk.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
 
 namespace rotorsim::detail {
@@ -45,12 +47,26 @@ struct AnalysisSetup {
     newton = std::make_unique<NewtonSolver>(*rotor, *lin, no);
     modified = s.analysis.jacobian_update == AnalysisSpec::JacobianUpdate::Modified;
   }
-  /// The integrator of the settings (analysis.integrator) for steps of dt: BDF2 with this Newton, or IDA
-  /// through the same linear solver (error test on u, θ: time/ida_integrator.hpp).
+  /// The integrator of the settings (analysis.integrator) for steps of dt: BDF2, (E)SDIRK or generalized-α
+  /// with this Newton, or IDA through the same linear solver (error test on u, θ: time/ida_integrator.hpp).
   std::unique_ptr<TimeIntegrator> makeIntegrator(const AnalysisSpec& an) {
     const bool model_has_aero = aero != nullptr;
-    if (an.integrator == AnalysisSpec::Integrator::Bdf2)
-      return std::make_unique<Bdf2Stepper>(*rotor, *newton, an.dt_s, modified);
+    using I = AnalysisSpec::Integrator;
+    switch (an.integrator) {
+      case I::Bdf2: return std::make_unique<Bdf2Stepper>(*rotor, *newton, an.dt_s, modified);
+      case I::Sdirk3:
+        return std::make_unique<SdirkStepper>(*rotor, *newton, an.dt_s, SdirkScheme::Sdirk3, modified);
+      case I::Esdirk3:
+        return std::make_unique<SdirkStepper>(*rotor, *newton, an.dt_s, SdirkScheme::Esdirk3, modified);
+      case I::Sdirk4:
+        return std::make_unique<SdirkStepper>(*rotor, *newton, an.dt_s, SdirkScheme::Sdirk4, modified);
+      case I::Esdirk4:
+        return std::make_unique<SdirkStepper>(*rotor, *newton, an.dt_s, SdirkScheme::Esdirk4, modified);
+      case I::GeneralizedAlpha:
+        return std::make_unique<GeneralizedAlphaStepper>(*rotor, *newton, an.dt_s,
+                                                         an.generalized_alpha.rho_inf, modified);
+      case I::Ida: break;
+    }
     IdaOptions io;
     io.rtol = an.ida.rtol;
     io.atol = an.ida.atol;

@@ -376,6 +376,39 @@ TEST_CASE("case reader: unknown key", "[unit]") {
              "static");
 }
 
+TEST_CASE("case reader: the time integrators and generalized_alpha.rho_inf", "[unit]") {
+  using I = AnalysisSpec::Integrator;
+  for (I i : {I::Bdf2, I::Ida, I::Sdirk3, I::Esdirk3, I::Sdirk4, I::Esdirk4, I::GeneralizedAlpha}) {
+    const CaseSpec c = readCaseText(
+        edit("  dt_s: 1.0e-3\n", std::string("  dt_s: 1.0e-3\n  integrator: ") + integratorName(i) + "\n"),
+        "g.yaml");
+    CHECK(c.analysis.integrator == i);
+  }
+  const CaseSpec g = readCaseText(
+      edit("  dt_s: 1.0e-3\n",
+           "  dt_s: 1.0e-3\n  integrator: generalized_alpha\n  generalized_alpha: {rho_inf: 0.8}\n"),
+      "g.yaml");
+  CHECK(g.analysis.generalized_alpha.rho_inf == 0.8);
+  CHECK(readCaseText(edit("  dt_s: 1.0e-3\n", "  dt_s: 1.0e-3\n  integrator: generalized_alpha\n"), "g.yaml")
+            .analysis.generalized_alpha.rho_inf == 0.5);
+  const InputError r = errorOf([&] {
+    readCaseText(
+        edit("  dt_s: 1.0e-3\n",
+             "  dt_s: 1.0e-3\n  integrator: generalized_alpha\n  generalized_alpha: {rho_inf: 1.5}\n"),
+        "r.yaml");
+  });
+  checkError(r, "r.yaml", 6, "analysis.generalized_alpha.rho_inf", "out of range: 1.5", "a number in [0, 1]");
+  const InputError s = errorOf([&] {
+    readCaseText(edit("  dt_s: 1.0e-3\n", "  dt_s: 1.0e-3\n  generalized_alpha: {rho_inf: 0.5}\n"), "s.yaml");
+  });
+  checkError(s, "s.yaml", 5, "analysis.generalized_alpha",
+             "generalized_alpha settings given but the integrator is not generalized_alpha",
+             "integrator: generalized_alpha");
+  const InputError u = errorOf(
+      [&] { readCaseText(edit("  dt_s: 1.0e-3\n", "  dt_s: 1.0e-3\n  integrator: esdirk5\n"), "u.yaml"); });
+  checkError(u, "u.yaml", 5, "analysis.integrator", "unknown value 'esdirk5'", "");
+}
+
 TEST_CASE("case reader: wrong type", "[unit]") {
   Scratch s;
   const std::string path = s.write("type.yaml", edit("  dt_s: 1.0e-3\n", "  dt_s: fast\n"));

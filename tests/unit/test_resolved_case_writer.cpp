@@ -249,12 +249,13 @@ void checkEcho(const CaseSpec& c) {
   e.boolean("analysis.periodic.tol_beta_given", a.periodic.tol_beta_given);
   e.integer("analysis.modes.count", a.modes.count);
   e.vec("analysis.modes.omega_sweep_rad_s", a.modes.omega_sweep_rad_s);
-  e.text("analysis.integrator", a.integrator == AnalysisSpec::Integrator::Ida ? "ida" : "bdf2");
+  e.text("analysis.integrator", integratorName(a.integrator));
   e.num("analysis.ida.rtol", a.ida.rtol);
   e.num("analysis.ida.atol", a.ida.atol);
   e.integer("analysis.ida.max_order", a.ida.max_order);
   e.text("analysis.ida.linear", a.ida.linear == IdaSpec::Linear::Project ? "project" : "sundials_klu");
   e.boolean("analysis.ida.calc_ic", a.ida.calc_ic);
+  e.num("analysis.generalized_alpha.rho_inf", a.generalized_alpha.rho_inf);
   e.num("analysis.dt_s", a.dt_s);
   e.num("analysis.t_end_s", a.t_end_s);
   e.num("analysis.newton.tol", a.newton.tol);
@@ -441,6 +442,7 @@ TEST_CASE("resolved case writer: every branch, distinct values", "[unit]") {
   AnalysisSpec& a = c.analysis;
   a.integrator = AnalysisSpec::Integrator::Ida;
   a.ida = {v(), v(), 1, IdaSpec::Linear::SundialsKlu, true};
+  a.generalized_alpha.rho_inf = v();
   a.modes.count = 7;
   a.modes.omega_sweep_rad_s = {v(), v(), v()};
   a.periodic.tol_CT_over_sigma_given = true;

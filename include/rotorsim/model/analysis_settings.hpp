@@ -26,6 +26,11 @@ struct IdaSpec {
   bool calc_ic = false;  // IDACalcIC for inconsistent starts (initial_state: undeformed)
 };
 
+/// analysis.integrator: generalized_alpha — first-order generalized-α (time/generalized_alpha.hpp).
+struct GeneralizedAlphaSpec {
+  double rho_inf = 0.5;  // spectral radius at h → ∞, [0, 1] (BeamDyn's default 0.5)
+};
+
 /// analysis.periodic — the periodic march (analysis.type periodic | trim): revolution-to-revolution changes
 /// below which the response counts as periodic. Under trim, unset output tolerances are a tenth of the trim
 /// tolerances.
@@ -54,7 +59,8 @@ struct TrimSpec {
 
 struct AnalysisSpec {
   enum class Type { Static, Transient, Modes, Periodic, Trim };
-  enum class Integrator { Bdf2, Ida };
+  // bdf2, ida; L-stable stiffly accurate (E)SDIRK of order 3 or 4 (time/sdirk_tableau.hpp); generalized-α
+  enum class Integrator { Bdf2, Ida, Sdirk3, Esdirk3, Sdirk4, Esdirk4, GeneralizedAlpha };
   enum class InitialState { Steady, Undeformed };
   enum class LinearSolver { Umfpack, Klu };
   enum class JacobianUpdate { Full, Modified };
@@ -72,9 +78,24 @@ struct AnalysisSpec {
   int continuation_max_steps = 2000;
   ModesSpec modes;
   IdaSpec ida;
+  GeneralizedAlphaSpec generalized_alpha;
   int steps_per_rev = 0;  // periodic | trim: steps per revolution (from steps_per_rev or dt_s)
   PeriodicSpec periodic;
 };
+
+/// The case-file name of an integrator (analysis.integrator).
+inline const char* integratorName(AnalysisSpec::Integrator i) {
+  switch (i) {
+    case AnalysisSpec::Integrator::Bdf2: return "bdf2";
+    case AnalysisSpec::Integrator::Ida: return "ida";
+    case AnalysisSpec::Integrator::Sdirk3: return "sdirk3";
+    case AnalysisSpec::Integrator::Esdirk3: return "esdirk3";
+    case AnalysisSpec::Integrator::Sdirk4: return "sdirk4";
+    case AnalysisSpec::Integrator::Esdirk4: return "esdirk4";
+    case AnalysisSpec::Integrator::GeneralizedAlpha: break;
+  }
+  return "generalized_alpha";
+}
 
 struct OutputSpec {
   int every = 1;
