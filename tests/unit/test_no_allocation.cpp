@@ -7,6 +7,8 @@
 
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/time/bdf2.hpp"
+#include "rotorsim/time/generalized_alpha.hpp"
+#include "rotorsim/time/sdirk.hpp"
 #include "support/test_blades.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -106,6 +108,46 @@ TEST_CASE("No allocation in residual/Jacobian assembly, Newton iterations and BD
     return true;
   });
   CHECK(in_steps == 0);
+#endif
+}
+
+TEST_CASE("No allocation in SDIRK and generalized-alpha steps", "[unit]") {
+#if !ROTORSIM_COUNT_MALLOC
+  WARN("AddressSanitizer build: allocation counting unavailable, covered by the plain build");
+  return;
+#else
+  PointLoad p = tipLoad({0, 0, 50}, {0, 0, 0});
+  p.time_function.type = TimeFunction::Type::Sine;
+  p.time_function.omega_rad_s = 20;
+  BeamSystem sys(buildBeamModel(uniformBlade(1.0, 10, seedSection(0.0))), 10.0, TimeFunction{}, {p}, {});
+  auto lin = makeKluSolver();
+  NewtonSolver newton(sys, *lin, NewtonOptions{});
+  Eigen::VectorXd x = sys.undeformedState(0.0);
+  REQUIRE(solveSteady(sys, newton, 0.0, x, SteadyOptions{}).converged);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
+  auto check = [&](TimeIntegrator& st) {
+    INFO(st.name());
+    st.init(0, x, x, zero);
+    REQUIRE(st.step());  // the first factorization (KLU allocates its factors once)
+    bool ok = true;
+    Eigen::VectorXd xp(sys.size());
+    CHECK(allocationsDuring([&] {
+            for (int n = 0; n < 10; ++n) {
+              st.predict(xp);
+              ok = ok && st.step();
+            }
+          }) == 0);
+    CHECK(ok);
+  };
+  for (bool modified : {false, true}) {
+    for (SdirkScheme s :
+         {SdirkScheme::Sdirk3, SdirkScheme::Esdirk3, SdirkScheme::Sdirk4, SdirkScheme::Esdirk4}) {
+      SdirkStepper st(sys, newton, 1e-3, s, modified);
+      check(st);
+    }
+    GeneralizedAlphaStepper ga(sys, newton, 1e-3, 0.5, modified);
+    check(ga);
+  }
 #endif
 }
 
