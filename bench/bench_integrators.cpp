@@ -7,7 +7,7 @@
 // Errors: max over t = k·2e-3 s ∈ (0, 1] of |tip u_k − ref| (k = 1, 2, 3; mm). Cost: wall time, Newton
 // iterations and factorizations of the march (steady start excluded). A second table times the case's own
 // mesh (10 elements) at dt = 1e-3, best of 3.
-//   usage: rotorsim_bench_integrators [out.csv] [elements (40)] [dt_ref (5e-5)]
+//   usage: rotorsim_bench_integrators [out.csv] [elements (40)] [dt_ref (5e-5)] [--timing-only]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
   const char* out_path = argc > 1 ? argv[1] : nullptr;
   const int elements = argc > 2 ? std::atoi(argv[2]) : 40;
   const double dt_ref = argc > 3 ? std::atof(argv[3]) : 5e-5;
+  const bool timing_only = argc > 4 && std::string(argv[4]) == "--timing-only";
   const CaseSpec spec = readCase(std::string(ROTORSIM_SOURCE_DIR) + "/cases/seed_rotating_beam.yaml");
   const std::vector<Method> methods = {
       {"bdf2", 0},
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
       "factorizations,elements,ok\n";
   std::printf("%s", csv.c_str());
   for (double omega : {0.0, 10.0}) {
+    if (timing_only) break;
     const Method ref_m{"esdirk4", 1, SdirkScheme::Esdirk4};
     const Run ref = march(spec, elements, omega, ref_m, dt_ref, true);
     const Run ref2 = march(spec, elements, omega, ref_m, 2 * dt_ref, true);

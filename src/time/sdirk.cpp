@@ -49,10 +49,20 @@ bool SdirkStepper::step() {
     b_ = xn_;
     for (int j = 0; j < i; ++j)
       if (tab.a[i][j] != 0.0) b_.noalias() += (h * tab.a[i][j]) * k_.col(j);
-    if (i > 0)
-      x_.noalias() = b_ + hg * k_.col(i - 1);  // predictor K_i ≈ K_{i−1}
-    else
-      x_.noalias() = b_ + hg * xdotn_;
+    // Predictor: K_i extrapolated linearly in c from the last two known rates (ẋ_n at c = 0 counts as one),
+    // K_i ≈ K_{i−1} when only one is known.
+    const auto rateAt = [&](int j) -> Eigen::Ref<const Eigen::VectorXd> {
+      if (j < 0) return xdotn_;
+      return k_.col(j);
+    };
+    const double cp1 = i >= 1 ? tab.c[i - 1] : 0.0, cp2 = i >= 2 ? tab.c[i - 2] : 0.0;
+    const bool two = (i >= 2 || (i == 1 && !tab.explicit_first)) && cp1 != cp2;
+    if (two) {
+      const double sx = (tab.c[i] - cp1) / (cp1 - cp2);
+      x_.noalias() = b_ + (hg * (1.0 + sx)) * rateAt(i - 1) - (hg * sx) * rateAt(i - 2);
+    } else {
+      x_.noalias() = b_ + hg * rateAt(i - 1);
+    }
     b_ *= -c;
     // c_s = 1 (stiffly accurate): the last stage at t_{n+1} = (n+1)·Δt exactly, as the other steppers
     const double ti = i == tab.stages - 1 ? static_cast<double>(n) * dt_ : tn + tab.c[i] * h;

@@ -8,7 +8,7 @@
 // ESDIRK: the explicit first stage is K_1 = ẋ_n, the rate of the previous step (or the snapshot's rate given
 // to init). A start without a rate (init with an empty ẋ) takes its first step with the scheme's SDIRK
 // starter of the same γ (fully implicit first stage: no ẋ_n needed), then continues with the ESDIRK.
-// Stage predictor: K_i ≈ K_{i−1} (ẋ_n for the first implicit stage).
+// Stage predictor: K_i extrapolated linearly in c_j from the last two known rates (ẋ_n at c = 0 included).
 // History is (x_n, ẋ_n) only, so init(step, x, ·, ẋ) from a snapshot resumes a march bit for bit (with
 // full Newton, or modified Newton restarted at init as it is here by default).
 // Rotations: converged steps go through DaeSystem::acceptState with the rate as pseudo-states
