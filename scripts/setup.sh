@@ -6,6 +6,10 @@
 #       (Release) and run CASE (default cases/seed_rotating_beam.yaml), writing to out/<case file name>/.
 #   bash scripts/setup.sh test [-L LABEL_REGEX] [-DVAR=VALUE ...]
 #       install the packages (if missing), configure and build everything, run ctest --output-on-failure.
+#   bash scripts/setup.sh work-precision
+#       install the packages and python3-matplotlib, build and run the seed beam's work-precision benchmark
+#       (bench/bench_work_precision.cpp, about 10 minutes) into build/bench_out/work_precision.csv and draw
+#       docs/work_precision.png (scripts/plot_work_precision.py).
 #   bash scripts/setup.sh deps
 #       only install the packages.
 #
@@ -28,6 +32,7 @@ log() { printf '[setup] %s\n' "$*" >&2; }
 
 install_packages() {
   [[ ${ROTORSIM_SKIP_APT:-0} == 1 ]] && return 0
+  [[ $cmd == work-precision ]] && packages+=(python3-matplotlib)
   local missing=() p
   for p in "${packages[@]}"; do
     dpkg-query -W -f='${db:Status-Status}\n' "$p" 2>/dev/null | grep -qx installed || missing+=("$p")
@@ -90,6 +95,15 @@ case $cmd in
     log "running ctest"
     ctest --test-dir "$build_dir" --output-on-failure --no-tests=error -j "$jobs" "${ctest_args[@]}"
     log "done in $((SECONDS - start)) s"
+    ;;
+  work-precision)
+    install_packages
+    configure
+    cmake --build "$build_dir" --target rotorsim_bench_work_precision --parallel "$jobs"
+    mkdir -p "$build_dir/bench_out"
+    "$build_dir/bench/rotorsim_bench_work_precision" "$build_dir/bench_out/work_precision.csv"
+    /usr/bin/python3 scripts/plot_work_precision.py "$build_dir/bench_out/work_precision.csv" docs/work_precision.png
+    log "done in $((SECONDS - start)) s: $build_dir/bench_out/work_precision.csv, docs/work_precision.png"
     ;;
   *) usage ;;
 esac
