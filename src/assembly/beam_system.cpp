@@ -651,21 +651,57 @@ Eigen::Matrix3d BeamSystem::tipRotationMatrix(const Eigen::VectorXd& x) const {
 
 BeamSystem::FieldSample BeamSystem::fieldAt(const Eigen::VectorXd& x, int element, double xi) const {
   const BeamElementSpan& el = model_.el[element];
+  const BeamElementBasis& B = *el.basis;
+  const int p = el.order, f = el.first_point;
   double l[BeamElementBasis::kMaxOrder];
-  el.basis->trialAt(xi, l);
+  B.trialAt(xi, l);
   FieldSample s;
-  Eigen::Vector3d* f[6] = {&s.u, &s.theta, &s.F, &s.M, &s.P, &s.H};
-  for (auto* v : f) v->setZero();
+  Eigen::Vector3d* fld[6] = {&s.u, &s.theta, &s.F, &s.M, &s.P, &s.H};
+  for (auto* v : fld) v->setZero();
   s.V.setZero();
   s.W.setZero();
-  for (int g = 0; g < el.order; ++g) {
-    const int k = el.first_point + g;
-    for (int grp = 0; grp < 6; ++grp) *f[grp] += l[g] * x.segment<3>(pointState(k, grp));
+  for (int g = 0; g < p; ++g) {
+    const int k = f + g;
+    for (int grp = 0; grp < 6; ++grp) *fld[grp] += l[g] * x.segment<3>(pointState(k, grp));
     Vec6 ph;
     ph << x.segment<3>(pointState(k, 4)), x.segment<3>(pointState(k, 5));
     const Vec6 vw = model_.pt[k].Minv * ph;
     s.V += l[g] * vw.head<3>();
     s.W += l[g] * vw.tail<3>();
+  }
+  if (p > 1) {
+    // u and θ from the element's collocation polynomials, one degree higher than the fields through the
+    // points: y(ξ) = y(0) + h Σ_g (∫_0^ξ ℓ_g) y'_g with y'_g the compatibility sources (u' = C(e1+γ) − C^{ab}e1,
+    // θ' = H⁻ᵀ R̄ C^{ab} κ) and y(0) = −Σ_g w_g [N_0'(ξ_g) y_g + h N_0(ξ_g) y'_g], the left end as the weak
+    // form gives it (exact for the collocation solution).
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    Eigen::Vector3d u0 = zero, th0 = zero, du = zero, dth = zero;
+    double lq[BeamElementBasis::kMaxOrder];
+    for (int g = 0; g < p; ++g) {
+      BeamElementStates<double> st;
+      const int k = f + g;
+      st.u = x.segment<3>(pointState(k, 0));
+      st.th = x.segment<3>(pointState(k, 1));
+      st.F = x.segment<3>(pointState(k, 2));
+      st.M = x.segment<3>(pointState(k, 3));
+      st.P = x.segment<3>(pointState(k, 4));
+      st.H = x.segment<3>(pointState(k, 5));
+      st.du = st.dth = st.dP = st.dH = zero;
+      const auto o = beamPointResidual<double>(model_.pt[k], rbar_[element], st, 0.0);
+      const double a = B.weight(g) * B.dN(0, g), b = B.weight(g) * el.h * B.N(0, g);
+      u0 -= a * st.u + b * o.source[kPosition];
+      th0 -= a * st.th + b * o.source[kRotation];
+      // ∫_0^ξ ℓ_g by the p-point rule on [0, ξ] (exact: ℓ_g has degree p − 1)
+      double integral = 0.0;
+      for (int q = 0; q < p; ++q) {
+        B.trialAt(xi * B.xi(q), lq);
+        integral += B.weight(q) * xi * lq[g];
+      }
+      du += (el.h * integral) * o.source[kPosition];
+      dth += (el.h * integral) * o.source[kRotation];
+    }
+    s.u = u0 + du;
+    s.theta = th0 + dth;
   }
   const double xb = el.x_left + xi * el.h;
   const Eigen::Matrix3d Cab = el.order == 1 ? model_.pt[el.first_point].Cab : model_.sectionFrame(xb);

@@ -106,15 +106,14 @@ RotorAerodynamics::RotorAerodynamics(const RotorSpec& rotor, const FlightSpec& f
         const double rg = m.root_radius + m.node_x[i] + gx[ng - 1][g] * m.el[i].h;
         gauss_twist_.push_back(twistFrame(twistAt(rotor.blade, rg) - twistAt(rotor.blade, m.el[i].r_centre)));
       }
-    // Elements of order p > 1: max(gauss_points, p + 1) points, so ∫ N_k f dx is exact for N_k (degree p)
-    // times a linear load; the sections are sampled on the element's fields (BeamSystem::fieldAt).
+    // Elements of order p > 1: max(gauss_points, 2p) Gauss points on the element's lifting part (outboard of
+    // the root cutout), so the cutout is never inside the rule and ∫ N_k f dx converges with the element's
+    // order; the sections are sampled on the element's fields (BeamSystem::fieldAt).
     quad_.resize(static_cast<std::size_t>(m.max_order + 1));
     for (const auto& e : m.el) {
       AeroQuadrature& q = quad_[static_cast<std::size_t>(e.order)];
       if (e.order == 1 || !q.xi.empty()) continue;
-      gaussLegendreRule(std::max(ng, e.order + 1), q.xi, q.w);
-      q.N.resize(q.xi.size() * static_cast<std::size_t>(e.order + 1));
-      for (std::size_t k = 0; k < q.xi.size(); ++k) e.basis->testAt(q.xi[k], &q.N[k * (e.order + 1)]);
+      gaussLegendreRule(std::max(ng, 2 * e.order), q.xi, q.w);
     }
   }
   nodal_.resize(static_cast<std::size_t>(sys_.blades()));
@@ -184,10 +183,15 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
       }
       const AeroQuadrature* Q = p == 1 ? nullptr : &quad_[static_cast<std::size_t>(p)];
       const int nq = p == 1 ? ng : static_cast<int>(Q->xi.size());
+      // order > 1: the rule spans [x_a, x_right], x_a = max(x_left, cutout)
+      const double x_a = std::max(el.x_left, a.root_cutout_m - model.root_radius);
+      const double span = el.x_left + el.h - x_a;
+      if (p > 1 && span <= 0.0) continue;
       for (int g = 0; g < nq; ++g) {
-        const double xi = p == 1 ? gx[ng - 1][g] : Q->xi[static_cast<std::size_t>(g)];
+        const double xi =
+            p == 1 ? gx[ng - 1][g] : (x_a + Q->xi[static_cast<std::size_t>(g)] * span - el.x_left) / el.h;
         const double xg = model.node_x[i] + xi * el.h, rg = model.root_radius + xg;
-        if (rg < a.root_cutout_m) continue;
+        if (p == 1 && rg < a.root_cutout_m) continue;
         Eigen::Matrix3d C, Tg = Eigen::Matrix3d::Identity();
         Eigen::Vector3d Vg, Wg, ra;
         if (p == 1) {
@@ -226,15 +230,17 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
             pitch_rate);
         const Eigen::Vector3d fB = Tg * sl.force_B, mB = Tg * sl.moment_B;
         const Eigen::Vector3d fa = C * fB, ma = C * mB;
-        const double wgt = (p == 1 ? gw[ng - 1][g] : Q->w[static_cast<std::size_t>(g)]) * el.h;
+        const double wgt = p == 1 ? gw[ng - 1][g] * el.h : Q->w[static_cast<std::size_t>(g)] * span;
         if (p == 1) {
           nodal[static_cast<std::size_t>(i)].head<3>() += wgt * (1 - xi) * fa;
           nodal[static_cast<std::size_t>(i)].tail<3>() += wgt * (1 - xi) * ma;
           nodal[static_cast<std::size_t>(i + 1)].head<3>() += wgt * xi * fa;
           nodal[static_cast<std::size_t>(i + 1)].tail<3>() += wgt * xi * ma;
         } else {
+          double Nk[BeamElementBasis::kMaxOrder + 1];
+          el.basis->testAt(xi, Nk);
           for (int k = 0; k <= p; ++k) {  // ∫ N_k f dx onto the element's test functions
-            const double nk = wgt * Q->N[static_cast<std::size_t>(g * (p + 1) + k)];
+            const double nk = wgt * Nk[k];
             nodal[static_cast<std::size_t>(f + k)].head<3>() += nk * fa;
             nodal[static_cast<std::size_t>(f + k)].tail<3>() += nk * ma;
           }

@@ -531,10 +531,17 @@ TEST_CASE("case reader: conflicting keys", "[unit]") {
 
 TEST_CASE("case reader: missing required key", "[unit]") {
   Scratch s;
+  // the discretization has defaults (model/blade.hpp): no elements and no order is a valid blade
   const std::string path = s.write("missing.yaml", edit("    elements: 4\n", ""));
-  const InputError e = errorOf([&] { readCase(path); });
-  checkError(e, path, 9, "rotor.blade.elements", "missing required key 'elements'",
-             "an integer in [1, 100000]");
+  const CaseSpec d = readCase(path);
+  CHECK(d.rotor.blade.elements == BladeSpec{}.elements);
+  CHECK(d.rotor.blade.order == BladeSpec{}.order);
+  const InputError e =
+      errorOf([&] { readCaseText(edit("    elements: 4\n", "    elements: 4\n    order: 17\n"), "o.yaml"); });
+  checkError(e, "o.yaml", 11, "rotor.blade.order", "out of range: 17", "an integer in [1, 16]");
+  const InputError e2 = errorOf(
+      [&] { readCaseText(edit("    elements: 4\n", "    elements: 50000\n    order: 3\n"), "o.yaml"); });
+  checkError(e2, "o.yaml", 11, "rotor.blade.order", "too many beam points", "elements x order <= 100000");
 
   const InputError f = errorOf([&] { readCaseText(edit("schema_version: 1\n", ""), "m.yaml"); });
   checkError(f, "m.yaml", 1, "schema_version", "missing required key 'schema_version'", "schema_version: 1");

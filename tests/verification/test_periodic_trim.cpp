@@ -14,6 +14,7 @@
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/time/bdf2.hpp"
+#include "rotorsim/time/sdirk.hpp"
 #include "rotorsim/time/ida_integrator.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
 #include "support/output_files.hpp"
@@ -80,7 +81,9 @@ fs::path outDir(const std::string& name) {
 }  // namespace
 
 TEST_CASE("periodic march: a resumed march is bit-identical to an uninterrupted one", "[verification]") {
-  const CaseSpec spec = readCaseText(smallRotor("periodic"), "small.yaml");
+  CaseSpec spec = readCaseText(smallRotor("periodic"), "small.yaml");
+  spec.rotor.blade.order = GENERATE(1, 3);  // the seed's element and a higher order (aero on the fields)
+  INFO("element order " << spec.rotor.blade.order);
   const auto rotor = makeRotor(RotorModel::fromCase(spec), spec.rotor.omega_rad_s);
   auto lin = makeKluSolver();
   NewtonOptions no;
@@ -95,7 +98,10 @@ TEST_CASE("periodic march: a resumed march is bit-identical to an uninterrupted 
   io.error_mask = rotor->errorControlMask();
   io.output_dt = io.max_step = spec.analysis.dt_s;
   IdaStepper ida(*rotor, *lin, io, spec.analysis.dt_s);
-  for (TimeIntegrator* integ : {static_cast<TimeIntegrator*>(&bdf2), static_cast<TimeIntegrator*>(&ida)}) {
+  // and the one-step ESDIRK3 (restarts from the snapshot's X and Ẋ, its first stage explicit)
+  SdirkStepper esdirk3(*rotor, newton, spec.analysis.dt_s, SdirkScheme::Esdirk3, true);
+  for (TimeIntegrator* integ : {static_cast<TimeIntegrator*>(&bdf2), static_cast<TimeIntegrator*>(&ida),
+                                static_cast<TimeIntegrator*>(&esdirk3)}) {
     INFO("integrator " << integ->name());
     RotorMarch march(*rotor, *integ, &aero, spec.analysis.steps_per_rev);
     march.start(x0);

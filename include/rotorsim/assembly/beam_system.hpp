@@ -116,9 +116,10 @@ public:
   Eigen::Matrix3d pointRotation(const Eigen::VectorXd& x, int k) const;
   Eigen::Matrix3d tipRotationMatrix(const Eigen::VectorXd& x) const;
   const std::vector<Eigen::Matrix3d>& references() const { return rbar_; }
-  /// The fields of element e at local coordinate ξ (the polynomials through its Gauss points), with the
-  /// section's frame C^{aB} = R(θ(ξ)) R̄_e C^{ab}(ξ), its velocities [V; Ω] = M⁻¹[P; H] interpolated, and its
-  /// undeformed position. At a Gauss point these are the point's own values.
+  /// The fields of element e at local coordinate ξ: F, M, P, H and [V; Ω] = M⁻¹[P; H] from the polynomials
+  /// through its Gauss points; u and θ (order > 1) from the element's collocation polynomials, one degree
+  /// higher (their left-end value and the compatibility rates u', θ' at the points); the section's frame
+  /// C^{aB} = R(θ(ξ)) R̄_e C^{ab}(ξ) and its undeformed position. Order 1: the element-centre values.
   struct FieldSample {
     Eigen::Vector3d u, theta, F, M, P, H, V, W, r0;
     Eigen::Matrix3d C;

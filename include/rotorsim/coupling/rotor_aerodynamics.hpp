@@ -86,8 +86,8 @@ private:
   std::vector<SectionRecord> records_;
   std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> nodal_;
   std::vector<Eigen::Matrix3d> gauss_twist_;
-  struct AeroQuadrature {  // elements of order p > 1: points, weights and N_k at the points
-    std::vector<double> xi, w, N;
+  struct AeroQuadrature {  // elements of order p > 1: the rule on [0, 1], mapped onto the lifting part
+    std::vector<double> xi, w;
   };
   std::vector<AeroQuadrature>
       quad_;  // by order  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
