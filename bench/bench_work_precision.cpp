@@ -119,10 +119,11 @@ int main(int argc, char** argv) {
       const Run ref = march(spec, 4, 8, omega, "esdirk4", 1e-4);
       g_tol = tol0;
       const Eigen::Vector3d e = maxError(r, ref) * 1e3;
-      std::printf("Omega %g: %s, %d unknowns, %.1f ms, %ld iterations, %ld factorizations, error vs 4x8 "
-                  "esdirk4 dt 1e-4: %.3f %.3f %.3f mm\n",
-                  omega, r.ok ? "ok" : r.reason.c_str(), r.unknowns, r.wall * 1e3, r.iterations, r.factorizations,
-                  e(0), e(1), e(2));
+      std::printf(
+          "Omega %g: %s, %d unknowns, %.1f ms, %ld iterations, %ld factorizations, error vs 4x8 "
+          "esdirk4 dt 1e-4: %.3f %.3f %.3f mm\n",
+          omega, r.ok ? "ok" : r.reason.c_str(), r.unknowns, r.wall * 1e3, r.iterations, r.factorizations,
+          e(0), e(1), e(2));
     }
     return 0;
   }
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
     int n, p;
   };
   const std::vector<Mesh> meshes = {{5, 1}, {10, 1}, {20, 1}, {40, 1}, {1, 4}, {1, 5}, {1, 6}, {2, 3},
-                                    {2, 4}, {3, 3}, {2, 5}, {4, 3}, {3, 4}, {2, 6}, {4, 4}};
+                                    {2, 4}, {3, 3},  {2, 5},  {4, 3},  {3, 4}, {2, 6}, {4, 4}};
   const std::vector<std::string> integrators = {"bdf2", "generalized_alpha", "esdirk3", "esdirk4"};
   const double dts[] = {2e-3, 1e-3, 5e-4};
   std::string csv =
@@ -155,8 +156,8 @@ int main(int argc, char** argv) {
           const Eigen::Vector3d e =
               r.ok ? Eigen::Vector3d(maxError(r, ref) * 1e3) : Eigen::Vector3d::Constant(NAN);
           char line[512];
-          std::snprintf(line, sizeof line, "%g,%d,%d,%d,%s,%g,%.4f,%.4f,%.4f,%.1f,%ld,%ld,%s\n", omega, m.n, m.p,
-                        r.unknowns, integ.c_str(), dt, e(0), e(1), e(2), r.wall * 1e3, r.iterations,
+          std::snprintf(line, sizeof line, "%g,%d,%d,%d,%s,%g,%.4f,%.4f,%.4f,%.1f,%ld,%ld,%s\n", omega, m.n,
+                        m.p, r.unknowns, integ.c_str(), dt, e(0), e(1), e(2), r.wall * 1e3, r.iterations,
                         r.factorizations, r.ok ? "yes" : r.reason.c_str());
           std::printf("%s", line);
           std::fflush(stdout);

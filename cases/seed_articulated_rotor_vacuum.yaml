@@ -23,6 +23,7 @@ schema_version: 1
 name: seed_articulated_rotor_vacuum
 analysis:
   type: transient
+  integrator: bdf2               # the seed's integrator (the default for a transient without airloads is esdirk3)
   steps_per_rev: 360
   revolutions: 2
   initial_state: steady

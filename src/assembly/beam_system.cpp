@@ -671,9 +671,9 @@ BeamSystem::FieldSample BeamSystem::fieldAt(const Eigen::VectorXd& x, int elemen
   }
   if (p > 1) {
     // u and θ from the element's collocation polynomials, one degree higher than the fields through the
-    // points: y(ξ) = y(0) + h Σ_g (∫_0^ξ ℓ_g) y'_g with y'_g the compatibility sources (u' = C(e1+γ) − C^{ab}e1,
-    // θ' = H⁻ᵀ R̄ C^{ab} κ) and y(0) = −Σ_g w_g [N_0'(ξ_g) y_g + h N_0(ξ_g) y'_g], the left end as the weak
-    // form gives it (exact for the collocation solution).
+    // points: y(ξ) = y(0) + h Σ_g (∫_0^ξ ℓ_g) y'_g with y'_g the compatibility sources (u' = C(e1+γ) −
+    // C^{ab}e1, θ' = H⁻ᵀ R̄ C^{ab} κ) and y(0) = −Σ_g w_g [N_0'(ξ_g) y_g + h N_0(ξ_g) y'_g], the left end as
+    // the weak form gives it (exact for the collocation solution).
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     Eigen::Vector3d u0 = zero, th0 = zero, du = zero, dth = zero;
     double lq[BeamElementBasis::kMaxOrder];

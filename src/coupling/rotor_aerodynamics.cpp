@@ -187,9 +187,16 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
       const double x_a = std::max(el.x_left, a.root_cutout_m - model.root_radius);
       const double span = el.x_left + el.h - x_a;
       if (p > 1 && span <= 0.0) continue;
+      // With tip loss the load of the tip element behaves like √(R − r) (Prandtl's F): its rule is taken in
+      // t with R − r = span t² (smooth in t), weights 2 span t w_t.
+      const bool graded = p > 1 && a.tip_loss && i == model.n - 1;
       for (int g = 0; g < nq; ++g) {
-        const double xi =
+        double xi =
             p == 1 ? gx[ng - 1][g] : (x_a + Q->xi[static_cast<std::size_t>(g)] * span - el.x_left) / el.h;
+        if (graded) {
+          const double tq = 1.0 - Q->xi[static_cast<std::size_t>(g)];
+          xi = (el.x_left + el.h - span * tq * tq - el.x_left) / el.h;
+        }
         const double xg = model.node_x[i] + xi * el.h, rg = model.root_radius + xg;
         if (p == 1 && rg < a.root_cutout_m) continue;
         Eigen::Matrix3d C, Tg = Eigen::Matrix3d::Identity();
@@ -230,7 +237,8 @@ void RotorAerodynamics::computeLoads(double t, const Eigen::VectorXd& X, bool re
             pitch_rate);
         const Eigen::Vector3d fB = Tg * sl.force_B, mB = Tg * sl.moment_B;
         const Eigen::Vector3d fa = C * fB, ma = C * mB;
-        const double wgt = p == 1 ? gw[ng - 1][g] * el.h : Q->w[static_cast<std::size_t>(g)] * span;
+        double wgt = p == 1 ? gw[ng - 1][g] * el.h : Q->w[static_cast<std::size_t>(g)] * span;
+        if (graded) wgt *= 2.0 * (1.0 - Q->xi[static_cast<std::size_t>(g)]);
         if (p == 1) {
           nodal[static_cast<std::size_t>(i)].head<3>() += wgt * (1 - xi) * fa;
           nodal[static_cast<std::size_t>(i)].tail<3>() += wgt * (1 - xi) * ma;

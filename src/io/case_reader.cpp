@@ -45,6 +45,7 @@ CaseSpec Reader::resolve(const Tree& root) {
   beam.tol = kPositionTol * std::max(1.0, beam.r1);
   if (const Tree* n = top.get("loads")) readLoads(*n, "loads", beam, c);
   readOutput(top, beam, c);
+  resolveIntegrator(c.analysis, c.rotor.aero.enabled);
   return c;
 }
 

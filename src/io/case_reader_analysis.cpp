@@ -85,8 +85,8 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     using I = AnalysisSpec::Integrator;
     const std::string name =
         choice(*n, m.at("integrator"),
-               {"bdf2", "ida", "sdirk3", "esdirk3", "sdirk4", "esdirk4", "generalized_alpha"});
-    for (I i : {I::Bdf2, I::Ida, I::Sdirk3, I::Esdirk3, I::Sdirk4, I::Esdirk4, I::GeneralizedAlpha})
+               {"auto", "bdf2", "ida", "sdirk3", "esdirk3", "sdirk4", "esdirk4", "generalized_alpha"});
+    for (I i : {I::Auto, I::Bdf2, I::Ida, I::Sdirk3, I::Esdirk3, I::Sdirk4, I::Esdirk4, I::GeneralizedAlpha})
       if (name == integratorName(i)) a.integrator = i;
   }
   if (const Tree* n = m.get("generalized_alpha")) {

@@ -208,10 +208,11 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
   if (const Tree* o = m.get("order")) {
     b.order = static_cast<int>(integer(
         *o, m.at("order"), ICheck{[](long long v) { return v >= 1 && v <= 16; }, "an integer in [1, 16]"}));
-    if (static_cast<long long>(b.order) * b.elements > kMaxElements)
+    const BladeDiscretization d = bladeDiscretization(b);
+    if (static_cast<long long>(d.order) * d.elements > kMaxElements)
       fail(*o, m.at("order"),
-           "too many beam points: elements x order = " + std::to_string(b.elements) + " x " +
-               std::to_string(b.order),
+           "too many beam points: elements x order = " + std::to_string(d.elements) + " x " +
+               std::to_string(d.order),
            "elements x order <= 100000");
   }
 

@@ -256,8 +256,8 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(2, "root_radius_m: " + yamlDouble(b.root_radius_m));
   o.line(2, "length_m: " + yamlDouble(b.length_m));
   o.line(2, "tip_radius_m: " + yamlDouble(b.root_radius_m + b.length_m));
-  o.line(2, "elements: " + std::to_string(b.elements));
-  o.line(2, "order: " + std::to_string(b.order));
+  o.line(2, "elements: " + std::to_string(bladeDiscretization(b).elements));
+  o.line(2, "order: " + std::to_string(bladeDiscretization(b).order));
   if (b.twist.empty()) {
     o.line(2, "twist: []");
   } else {

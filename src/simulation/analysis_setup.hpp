@@ -53,6 +53,7 @@ struct AnalysisSetup {
     const bool model_has_aero = aero != nullptr;
     using I = AnalysisSpec::Integrator;
     switch (an.integrator) {
+      case I::Auto:  // resolved by resolveIntegrator before an analysis starts
       case I::Bdf2: return std::make_unique<Bdf2Stepper>(*rotor, *newton, an.dt_s, modified);
       case I::Sdirk3:
         return std::make_unique<SdirkStepper>(*rotor, *newton, an.dt_s, SdirkScheme::Sdirk3, modified);

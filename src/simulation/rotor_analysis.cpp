@@ -70,6 +70,7 @@ AnalysisSettings AnalysisSettings::fromCase(const CaseSpec& spec) {
 }
 
 void AnalysisSettings::resolve(const RotorModel& model) {
+  resolveIntegrator(analysis, model.rotor.aero.enabled);
   const double omega = model.rotor.omega_rad_s;
   if (analysis.type != AnalysisSpec::Type::Periodic && analysis.type != AnalysisSpec::Type::Trim) return;
   if (!(omega > 0))

@@ -65,14 +65,15 @@ BeamModel buildBeamModel(const BladeSpec& blade, double precone_rad) {
   BeamModel m;
   m.precone = precone_rad;
   const Eigen::Matrix3d pc = preconeRotation(precone_rad);
-  m.n = blade.elements;
+  const BladeDiscretization disc = bladeDiscretization(blade);
+  m.n = disc.elements;
   if (m.n < 1) throw std::invalid_argument("a beam needs at least one element");
   m.root_radius = blade.root_radius_m;
   m.length = blade.length_m;
   m.twist = blade.twist;
   const double h = m.length / m.n;
-  const BeamElementBasis& basis = beamElementBasis(blade.order);
-  m.max_order = blade.order;
+  const BeamElementBasis& basis = beamElementBasis(disc.order);
+  m.max_order = disc.order;
   m.el.resize(m.n);
   m.node_x.resize(m.n + 1);
   for (int j = 0; j <= m.n; ++j) m.node_x[j] = j * h;
@@ -82,7 +83,7 @@ BeamModel buildBeamModel(const BladeSpec& blade, double precone_rad) {
     e.h = h;
     e.x_centre = (i + 0.5) * h;
     e.r_centre = m.root_radius + e.x_centre;
-    e.order = blade.order;
+    e.order = disc.order;
     e.first_point = static_cast<int>(m.pt.size());
     e.basis = &basis;
     for (int g = 0; g < e.order; ++g) {

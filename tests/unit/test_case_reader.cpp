@@ -534,8 +534,12 @@ TEST_CASE("case reader: missing required key", "[unit]") {
   // the discretization has defaults (model/blade.hpp): no elements and no order is a valid blade
   const std::string path = s.write("missing.yaml", edit("    elements: 4\n", ""));
   const CaseSpec d = readCase(path);
-  CHECK(d.rotor.blade.elements == BladeSpec{}.elements);
-  CHECK(d.rotor.blade.order == BladeSpec{}.order);
+  CHECK(bladeDiscretization(d.rotor.blade).elements == kDefaultBladeElements);
+  CHECK(bladeDiscretization(d.rotor.blade).order == kDefaultElementOrder);
+  // elements alone keeps the seed's element (order 1): every release-0.1 case means what it meant
+  const CaseSpec c = readCaseText(kBase, "c.yaml");
+  CHECK(bladeDiscretization(c.rotor.blade).elements == 4);
+  CHECK(bladeDiscretization(c.rotor.blade).order == 1);
   const InputError e =
       errorOf([&] { readCaseText(edit("    elements: 4\n", "    elements: 4\n    order: 17\n"), "o.yaml"); });
   checkError(e, "o.yaml", 11, "rotor.blade.order", "out of range: 17", "an integer in [1, 16]");

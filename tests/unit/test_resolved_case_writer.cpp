@@ -336,8 +336,8 @@ void checkEcho(const CaseSpec& c) {
   e.num("rotor.blade.root_radius_m", b.root_radius_m);
   e.num("rotor.blade.length_m", b.length_m);
   e.num("rotor.blade.tip_radius_m", b.root_radius_m + b.length_m);
-  e.integer("rotor.blade.elements", b.elements);
-  e.integer("rotor.blade.order", b.order);
+  e.integer("rotor.blade.elements", bladeDiscretization(b).elements);
+  e.integer("rotor.blade.order", bladeDiscretization(b).order);
   e.size("rotor.blade.twist", b.twist.size());
   for (std::size_t i = 0; i < b.twist.size(); ++i) {
     e.num(at("rotor.blade.twist", i) + ".r_m", b.twist[i].r_m);

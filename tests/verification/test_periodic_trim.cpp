@@ -14,8 +14,8 @@
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
 #include "rotorsim/time/bdf2.hpp"
-#include "rotorsim/time/sdirk.hpp"
 #include "rotorsim/time/ida_integrator.hpp"
+#include "rotorsim/time/sdirk.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
 #include "support/output_files.hpp"
 

@@ -59,13 +59,14 @@ struct TrimSpec {
 
 struct AnalysisSpec {
   enum class Type { Static, Transient, Modes, Periodic, Trim };
-  // bdf2, ida; L-stable stiffly accurate (E)SDIRK of order 3 or 4 (time/sdirk_tableau.hpp); generalized-α
-  enum class Integrator { Bdf2, Ida, Sdirk3, Esdirk3, Sdirk4, Esdirk4, GeneralizedAlpha };
+  // bdf2, ida; L-stable stiffly accurate (E)SDIRK of order 3 or 4 (time/sdirk_tableau.hpp); generalized-α;
+  // Auto: not given, resolved by resolveIntegrator below
+  enum class Integrator { Bdf2, Ida, Sdirk3, Esdirk3, Sdirk4, Esdirk4, GeneralizedAlpha, Auto };
   enum class InitialState { Steady, Undeformed };
   enum class LinearSolver { Umfpack, Klu };
   enum class JacobianUpdate { Full, Modified };
   Type type = Type::Static;
-  Integrator integrator = Integrator::Bdf2;
+  Integrator integrator = Integrator::Auto;
   double dt_s = 1.0e-3;
   double t_end_s = 1.0;
   NewtonSettings newton;
@@ -92,9 +93,21 @@ inline const char* integratorName(AnalysisSpec::Integrator i) {
     case AnalysisSpec::Integrator::Esdirk3: return "esdirk3";
     case AnalysisSpec::Integrator::Sdirk4: return "sdirk4";
     case AnalysisSpec::Integrator::Esdirk4: return "esdirk4";
+    case AnalysisSpec::Integrator::Auto: return "auto";
     case AnalysisSpec::Integrator::GeneralizedAlpha: break;
   }
   return "generalized_alpha";
+}
+
+/// The default integrator, chosen by measurement (docs/theory.md, "Default discretization and integrator"):
+/// a transient analysis of the structure alone takes ESDIRK3, which at the seed's Δt = 1e-3 s puts the time
+/// error of the seed beam's tip 40× below BDF2's; with airloads (held over a step by the loose coupling, so
+/// the march is at most second order in time) and for periodic and trim analyses (1° steps resolve the
+/// rotor's harmonics: time error 3e-4° in the trimmed controls) BDF2, the cheaper.
+inline void resolveIntegrator(AnalysisSpec& a, bool aerodynamics) {
+  if (a.integrator != AnalysisSpec::Integrator::Auto) return;
+  a.integrator = a.type == AnalysisSpec::Type::Transient && !aerodynamics ? AnalysisSpec::Integrator::Esdirk3
+                                                                          : AnalysisSpec::Integrator::Bdf2;
 }
 
 struct OutputSpec {

@@ -7,14 +7,37 @@
 
 namespace rotorsim {
 
+/// The default discretization of a blade, chosen by the work–precision measurement (docs/theory.md,
+/// "Default discretization and integrator"): 3 elements of order 4.
+inline constexpr int kDefaultBladeElements = 3;
+inline constexpr int kDefaultElementOrder = 4;
+
 struct BladeSpec {
   double root_radius_m = 0.0;  // where the beam starts (distance from the rotation axis)
   double length_m = 1.0;       // beam length, root attachment to tip
-  int elements = 10;
-  int order =
-      1;  // polynomial order of the elements (1: the seed's element; structure/beam_element_basis.hpp)
+  // The mesh: `elements` elements of polynomial order `order` (structure/beam_element_basis.hpp; order 1 is
+  // the seed's element). 0 = not given: neither given, the default discretization; only `elements` given,
+  // order 1 (a mesh chosen as in release 0.1 keeps the seed's element); only `order` given, the default
+  // element count.
+  int elements = 0;
+  int order = 0;
   std::vector<SectionStation> sections;  // sorted by r_m; linear interpolation, held at the ends
   std::vector<TwistStation> twist;       // sorted by r_m; empty = no pretwist
 };
+
+/// The discretization a blade resolves to (the rules above).
+struct BladeDiscretization {
+  int elements = kDefaultBladeElements, order = kDefaultElementOrder;
+};
+inline BladeDiscretization bladeDiscretization(const BladeSpec& b) {
+  BladeDiscretization d;
+  if (b.elements > 0) {
+    d.elements = b.elements;
+    d.order = b.order > 0 ? b.order : 1;
+  } else if (b.order > 0) {
+    d.order = b.order;
+  }
+  return d;
+}
 
 }  // namespace rotorsim
