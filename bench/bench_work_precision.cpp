@@ -6,7 +6,8 @@
 // in space and time: 4 elements of order 8 with ESDIRK4 at dt = 5e-5 (checked against 3 × 8 at 1e-4,
 // printed). Cost: wall time of the whole analysis in memory (model, steady start and march), best of 3.
 //   rotorsim_bench_work_precision [out.csv]              the sweep (several minutes)
-//   rotorsim_bench_work_precision --one N P INTEGRATOR DT one configuration (N elements of order P)
+//   rotorsim_bench_work_precision --one N P INTEGRATOR DT [TOL [noref]]   one configuration (N elements of
+//                                                        order P; Newton tolerance; noref: no error)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -112,11 +113,12 @@ int main(int argc, char** argv) {
     const int n = std::atoi(argv[2]), p = std::atoi(argv[3]);
     const double dt = std::atof(argv[5]);
     if (argc > 6) g_tol = std::atof(argv[6]);
+    const bool with_reference = !(argc > 7 && std::string(argv[7]) == "noref");
     for (double omega : {0.0, 10.0}) {
       const Run r = best(spec, n, p, omega, argv[4], dt, 3);
       const double tol0 = g_tol;
       g_tol = 1e-12;
-      const Run ref = march(spec, 4, 8, omega, "esdirk4", 1e-4);
+      const Run ref = with_reference ? march(spec, 4, 8, omega, "esdirk4", 1e-4) : r;
       g_tol = tol0;
       const Eigen::Vector3d e = maxError(r, ref) * 1e3;
       std::printf(

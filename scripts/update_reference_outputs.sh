@@ -34,6 +34,7 @@ tolerances=$ref/tolerances.yaml
 declare -A KEEP_EVERY=(
   [seed_rotating_beam/span.csv]=20                   # 2001 times (dt 1 ms) -> 101, every 20 ms
   [seed_rotating_beam_ida/span.csv]=20               # the same
+  [seed_rotating_beam_default/span.csv]=20           # the same (12 Gauss points per time)
   [seed_articulated_rotor_vacuum/span.csv]=5         # 145 times (every 5 deg) -> 29, every 25 deg
   [seed_rotor_forward_flight_peters_he/span.csv]=5   # 145 times (every 10 deg) -> 29, every 50 deg
   [seed_rotor_forward_flight_peters_he/airloads.csv]=5

@@ -28,7 +28,7 @@ files:
     keys: [time_s, blade]
     scale_columns: {F: ["F?_N"], M: ["M?_Nm"]}
   span.csv:
-    keys: [time_s, blade, element]
+    keys: [time_s, blade, element, r_m]  # r_m: the Gauss point (order > 1 has several per element)
     scale_columns: {u: ["u?_m"], rot: ["rot?"], F: ["F?_N"], M: ["M?_Nm"]}
   stations.csv:
     keys: [time_s, blade, r_over_R]
@@ -119,7 +119,7 @@ files:
     columns:
       damping_ratio: {abs: 1.0e-8}   # as modes.csv
   mode_shapes.csv:
-    keys: [mode, element]
+    keys: [mode, element, r_m]
     # a shape is one vector: its displacements and rotations are judged against its largest entry
     scale_by: [mode]
     scale_columns: {shape: ["u?_m", "rot?"]}
