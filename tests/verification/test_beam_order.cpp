@@ -112,13 +112,13 @@ TEST_CASE("Elastica k = 4: the tip converges as h^(2p) (Gauss collocation along 
 TEST_CASE("Wright's rotating blade: flap and lag 1-3 at high order", "[verification]") {
   // Against the published flap table (tolerance its rounding, 5e-4, plus 2e-5 relative: L = 31.623 m makes
   // √(EI/(mL⁴)) = 0.999986, not exactly 1) and against a
-  // converged run (8 elements of order 10, agreeing with 2 x 6 to 4e-6), to 1e-4 relative with one element
+  // converged run (2 elements of order 10; 2 x 6 is within 4e-6 of 8 x 10), to 1e-4 relative with one element
   // of order 8 (156 unknowns; measured 2.8e-5 at Ω = 12) for flap and lag 1-3. Order 1 needs 80 elements
   // (1452 unknowns) for 1.6e-3.
   const double omegas[3] = {0, 4, 12};
   const double ref[3][3] = {{3.516, 22.035, 61.697}, {5.585, 24.273, 63.967}, {13.170, 37.603, 79.615}};
   for (int k = 0; k < 3; ++k) {
-    auto conv = wright(8, 10, omegas[k]);
+    auto conv = wright(2, 10, omegas[k]);
     int unknowns = 0;
     auto coarse = wright(1, 8, omegas[k], &unknowns);
     REQUIRE(conv["flap"].size() >= 3);
