@@ -72,7 +72,15 @@ TEST_CASE("No allocation in residual/Jacobian assembly, Newton iterations and BD
   DistributedLoad d;
   d.r_m = {0.0, 1.0};
   d.values.assign(2, Eigen::Matrix<double, 6, 1>::Constant(0.1));
-  BeamSystem sys(buildBeamModel(uniformBlade(1.0, 10, seedSection(0.0))), 10.0, TimeFunction{}, {p}, {d});
+  d.frame = GENERATE(LoadFrame::A, LoadFrame::B);
+  PointLoad mid = p;  // a follower load inside an element: rotation interpolated at the station
+  mid.at = PointLoad::At::Station;
+  mid.r_m = 0.63;
+  mid.frame = LoadFrame::B;
+  BladeSpec blade = uniformBlade(1.0, 10, seedSection(0.0));
+  blade.order = GENERATE(1, 4);  // the seed's element and a higher order
+  if (blade.order > 1) blade.elements = 3;
+  BeamSystem sys(buildBeamModel(blade), 10.0, TimeFunction{}, {p, mid}, {d});
   auto lin = makeKluSolver();
   NewtonSolver newton(sys, *lin, NewtonOptions{});
   Eigen::VectorXd x = sys.undeformedState(0.0), xd = Eigen::VectorXd::Zero(sys.size()), r(sys.size());
