@@ -9,7 +9,8 @@
 #   bash scripts/setup.sh work-precision
 #       install the packages and python3-matplotlib, build and run the seed beam's work-precision benchmark
 #       (bench/bench_work_precision.cpp, about 10 minutes) into build/bench_out/work_precision.csv and draw
-#       docs/work_precision.png (scripts/plot_work_precision.py).
+#       docs/work_precision.png (scripts/plot_work_precision.py); then error against unknowns over h and p
+#       (bench/bench_order_convergence.cpp) into docs/order_convergence.png.
 #   bash scripts/setup.sh deps
 #       only install the packages.
 #
@@ -103,7 +104,12 @@ case $cmd in
     mkdir -p "$build_dir/bench_out"
     "$build_dir/bench/rotorsim_bench_work_precision" "$build_dir/bench_out/work_precision.csv"
     /usr/bin/python3 scripts/plot_work_precision.py "$build_dir/bench_out/work_precision.csv" docs/work_precision.png
-    log "done in $((SECONDS - start)) s: $build_dir/bench_out/work_precision.csv, docs/work_precision.png"
+    cmake --build "$build_dir" --target rotorsim_bench_order_convergence --parallel "$jobs"
+    "$build_dir/bench/rotorsim_bench_order_convergence" >"$build_dir/bench_out/order_convergence.csv"
+    /usr/bin/python3 scripts/plot_order_convergence.py "$build_dir/bench_out/order_convergence.csv" \
+      docs/order_convergence.png
+    log "done in $((SECONDS - start)) s: $build_dir/bench_out/{work_precision,order_convergence}.csv," \
+      "docs/work_precision.png, docs/order_convergence.png"
     ;;
   *) usage ;;
 esac
