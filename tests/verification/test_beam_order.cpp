@@ -10,6 +10,7 @@
 #include "rotorsim/assembly/beam_mode_kind.hpp"
 #include "rotorsim/solve/modal_analysis.hpp"
 #include "support/elastica_reference.hpp"
+#include "support/newton_quadratic.hpp"
 #include "support/test_blades.hpp"
 
 using namespace rotorsim;
@@ -180,14 +181,5 @@ TEST_CASE("Newton converges quadratically at order 6 on a large deflection", "[v
   const NewtonResult r = newton.solve(0.0, x, 0.0, Eigen::VectorXd::Zero(sys.size()));
   const auto& h = newton.history();
   REQUIRE(r.converged);
-  std::ostringstream hist;
-  for (double v : h) hist << v << " ";
-  INFO("residual history: " << hist.str());
-  int quadratic_steps = 0;
-  for (std::size_t k = 0; k + 1 < h.size(); ++k)
-    if (h[k] < 5e-2 && h[k + 1] > 1e-15) {
-      CHECK(h[k + 1] <= 10.0 * h[k] * h[k]);
-      ++quadratic_steps;
-    }
-  CHECK(quadratic_steps >= 2);
+  rotorsim::test::checkQuadraticConvergence(h);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "support/newton_quadratic.hpp"
 #include "support/test_blades.hpp"
 
 using namespace rotorsim;
@@ -162,17 +163,7 @@ TEST_CASE("Newton converges quadratically on a large-deflection case", "[verific
   const NewtonResult r = newton.solve(0.0, x, 0.0, Eigen::VectorXd::Zero(sys.size()));
   const auto& h = newton.history();
   REQUIRE(r.converged);
-  std::ostringstream hist;
-  for (double v : h) hist << v << " ";
-  INFO("residual history: " << hist.str());
-  int quadratic_steps = 0;
-  for (std::size_t k = 0; k + 1 < h.size(); ++k) {
-    if (h[k] < 5e-2 && h[k + 1] > 1e-15) {  // terminal phase: from 5% of the initial residual
-      CHECK(h[k + 1] <= 10.0 * h[k] * h[k]);
-      ++quadratic_steps;
-    }
-  }
-  CHECK(quadratic_steps >= 2);
+  rotorsim::test::checkQuadraticConvergence(h);
 }
 
 TEST_CASE("UMFPACK and KLU give the same static solution", "[verification]") {
