@@ -120,7 +120,13 @@ TEST_CASE("CLI: a failed solve exits 3, keeps partial results and says where and
   const std::string y2 = slurp(out2 + "/run.yaml");
   CHECK(y2.find("status: failed") != std::string::npos);
   CHECK(y2.find("step: 1") != std::string::npos);
-  CHECK(y2.find("time_s: 0.001") != std::string::npos);
+  // the time of the failed solve: inside step 1 (0, 1e-3] (ESDIRK3, the default here, fails at a stage time)
+  const std::size_t at = y2.find("time_s: ");
+  REQUIRE(at != std::string::npos);
+  const double t_fail = std::stod(y2.substr(at + 8, 24));
+  CHECK(t_fail > 0.0);
+  CHECK(t_fail <= 1.0e-3);
+  CHECK(y2.find("of esdirk3") != std::string::npos);  // the reason names the stage and the scheme
   const std::string tip = slurp(out2 + "/tip.csv");
   CHECK(tip.find("\n0,0,1,") != std::string::npos);  // the t = 0 row
   CHECK(tip.find("nan") == std::string::npos);
