@@ -105,7 +105,6 @@ BeamSystem::BeamSystem(BeamModel model, double omega_rad_s, TimeFunction omega_f
   ws_out_.resize(static_cast<std::size_t>(pmax));
   ws_jac_.resize(static_cast<std::size_t>(pmax));
   ws_loads_.resize(static_cast<std::size_t>(pmax + 1));
-  ws_theta_.resize(static_cast<std::size_t>(pmax + 1));
   buildLayout();
   buildPattern();
 }

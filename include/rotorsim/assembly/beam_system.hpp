@@ -205,7 +205,6 @@ private:
   std::vector<BeamPointOutputs<double>> ws_out_;
   std::vector<BeamPointJacobian> ws_jac_;
   std::vector<Eigen::Matrix<double, 6, 1>> ws_loads_;
-  std::vector<Eigen::Vector3d> ws_theta_;
 };
 
 }  // namespace rotorsim
