@@ -675,7 +675,13 @@ BeamSystem::FieldSample BeamSystem::fieldAt(const Eigen::VectorXd& x, int elemen
     // the weak form gives it (exact for the collocation solution).
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
     Eigen::Vector3d u0 = zero, th0 = zero, du = zero, dth = zero;
+    // ∫_0^ξ ℓ_g for every g by the p-point rule on [0, ξ] (exact: ℓ_g has degree p − 1)
+    double integral[BeamElementBasis::kMaxOrder] = {};
     double lq[BeamElementBasis::kMaxOrder];
+    for (int q = 0; q < p; ++q) {
+      B.trialAt(xi * B.xi(q), lq);
+      for (int g = 0; g < p; ++g) integral[g] += B.weight(q) * xi * lq[g];
+    }
     for (int g = 0; g < p; ++g) {
       BeamElementStates<double> st;
       const int k = f + g;
@@ -690,14 +696,8 @@ BeamSystem::FieldSample BeamSystem::fieldAt(const Eigen::VectorXd& x, int elemen
       const double a = B.weight(g) * B.dN(0, g), b = B.weight(g) * el.h * B.N(0, g);
       u0 -= a * st.u + b * o.source[kPosition];
       th0 -= a * st.th + b * o.source[kRotation];
-      // ∫_0^ξ ℓ_g by the p-point rule on [0, ξ] (exact: ℓ_g has degree p − 1)
-      double integral = 0.0;
-      for (int q = 0; q < p; ++q) {
-        B.trialAt(xi * B.xi(q), lq);
-        integral += B.weight(q) * xi * lq[g];
-      }
-      du += (el.h * integral) * o.source[kPosition];
-      dth += (el.h * integral) * o.source[kRotation];
+      du += (el.h * integral[g]) * o.source[kPosition];
+      dth += (el.h * integral[g]) * o.source[kRotation];
     }
     s.u = u0 + du;
     s.theta = th0 + dth;
