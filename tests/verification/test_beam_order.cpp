@@ -173,13 +173,5 @@ TEST_CASE("Newton converges quadratically at order 6 on a large deflection", "[v
       1.0, 2, diagonalSection(0, diag6(1e9, kRigid, kRigid, 1, 1, 10), 1.0, Eigen::Vector3d(1, 1, 1)));
   b.order = 6;
   BeamSystem sys(buildBeamModel(b), 0.0, TimeFunction{}, {tipLoad({0, 0, 2.0}, {0, 0, 0})}, {});
-  auto lin = makeKluSolver();
-  NewtonOptions no;
-  no.tol = 1e-14;
-  NewtonSolver newton(sys, *lin, no);
-  Eigen::VectorXd x = sys.undeformedState(0.0);
-  const NewtonResult r = newton.solve(0.0, x, 0.0, Eigen::VectorXd::Zero(sys.size()));
-  const auto& h = newton.history();
-  REQUIRE(r.converged);
-  rotorsim::test::checkQuadraticConvergence(h);
+  rotorsim::test::checkNewtonQuadraticFromUndeformed(sys);
 }

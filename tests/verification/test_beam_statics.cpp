@@ -155,15 +155,7 @@ TEST_CASE("Newton converges quadratically on a large-deflection case", "[verific
       buildBeamModel(uniformBlade(
           1.0, 20, diagonalSection(0, diag6(1e9, kRigid, kRigid, 1, 1, 10), 1.0, Eigen::Vector3d(1, 1, 1)))),
       0.0, TimeFunction{}, {tipLoad({0, 0, P}, {0, 0, 0})}, {});
-  auto lin = makeKluSolver();
-  NewtonOptions no;
-  no.tol = 1e-14;
-  NewtonSolver newton(sys, *lin, no);
-  Eigen::VectorXd x = sys.undeformedState(0.0);
-  const NewtonResult r = newton.solve(0.0, x, 0.0, Eigen::VectorXd::Zero(sys.size()));
-  const auto& h = newton.history();
-  REQUIRE(r.converged);
-  rotorsim::test::checkQuadraticConvergence(h);
+  rotorsim::test::checkNewtonQuadraticFromUndeformed(sys);
 }
 
 TEST_CASE("UMFPACK and KLU give the same static solution", "[verification]") {
