@@ -19,6 +19,8 @@ struct RotorAerodynamics::InflowModel {
   virtual double lambda(double rbar, double psi) const = 0;
   virtual void setUniform(double) {}
   virtual std::shared_ptr<InflowModel> clone() const = 0;
+  virtual Eigen::VectorXd stateVector() const = 0;
+  virtual void setStateVector(const Eigen::VectorXd& v) = 0;
 };
 
 namespace {
@@ -48,6 +50,14 @@ struct InflowAdapter final : RotorAerodynamics::InflowModel {
   }
   std::shared_ptr<RotorAerodynamics::InflowModel> clone() const override {
     return std::make_shared<InflowAdapter<M>>(*this);
+  }
+  Eigen::VectorXd stateVector() const override { return m.states(); }
+  void setStateVector(const Eigen::VectorXd& v) override {
+    typename M::State x = m.states();
+    if (v.size() == x.size()) {
+      x = v;
+      m.setStates(x);
+    }
   }
 };
 }  // namespace
@@ -325,6 +335,20 @@ RotorAerodynamics::State RotorAerodynamics::saveState() const {
 void RotorAerodynamics::restoreState(const State& s) {
   if (inflow_ && s.inflow) inflow_ = s.inflow->clone();
   totals_ = s.totals;
+}
+
+Eigen::VectorXd RotorAerodynamics::inflowStates(const State& s) {
+  return s.inflow ? s.inflow->stateVector() : Eigen::VectorXd();
+}
+
+RotorAerodynamics::State RotorAerodynamics::withInflowStates(const State& s, const Eigen::VectorXd& v) {
+  State r = s;
+  if (s.inflow) {
+    std::shared_ptr<InflowModel> m = s.inflow->clone();
+    m->setStateVector(v);
+    r.inflow = m;
+  }
+  return r;
 }
 
 void RotorAerodynamics::setLambda0(double l) {

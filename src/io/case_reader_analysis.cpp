@@ -10,7 +10,7 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   const MapView m = map(t, "analysis",
                         {"type", "integrator", "dt_s", "steps_per_rev", "t_end_s", "revolutions", "newton",
                          "initial_state", "output_every", "linear_solver", "jacobian_update", "continuation",
-                         "modes", "ida", "generalized_alpha", "periodic"});
+                         "modes", "ida", "generalized_alpha", "periodic", "floquet"});
   AnalysisSpec& a = c.analysis;
   const Tree& type_node = m.need("type", "type: static | transient | modes | periodic | trim");
   const std::string type =
@@ -64,8 +64,13 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
            "periodic settings given but analysis type is '" + type + "'", "type: periodic or trim");
     const MapView pm =
         map(*n, m.at("periodic"),
-            {"tol_state", "tol_CT_over_sigma", "tol_beta_deg", "min_revolutions", "max_revolutions"});
+            {"method", "memory", "tol_state", "tol_CT_over_sigma", "tol_beta_deg", "min_revolutions",
+             "max_revolutions"});
     PeriodicSpec& p = a.periodic;
+    p.method = choiceOr(pm, "method", {"anderson", "march"}, "anderson") == "anderson"
+                   ? PeriodicSpec::Method::Anderson
+                   : PeriodicSpec::Method::March;
+    if (auto v = optInteger(pm, "memory", kAtLeast1)) p.memory = static_cast<int>(*v);
     p.tol_state = numberOr(pm, "tol_state", p.tol_state, kPositive);
     p.tol_CT_over_sigma_given = pm.get("tol_CT_over_sigma") != nullptr;
     p.tol_CT_over_sigma = numberOr(pm, "tol_CT_over_sigma", p.tol_CT_over_sigma, kPositive);
@@ -79,6 +84,19 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
            "out of range: max_revolutions " + std::to_string(p.max_revolutions) + " < min_revolutions " +
                std::to_string(p.min_revolutions),
            "max_revolutions >= min_revolutions");
+  }
+
+  if (const Tree* n = m.get("floquet")) {
+    if (!periodic)
+      fail(m.keyPos("floquet"), m.at("floquet"),
+           "floquet settings given but analysis type is '" + type + "'", "type: periodic or trim");
+    const MapView fm = map(*n, m.at("floquet"), {"modes", "perturbation", "tol", "max_krylov"});
+    FloquetSpec& f = a.floquet;
+    if (auto v = optInteger(fm, "modes", kAtLeast1)) f.modes = static_cast<int>(*v);
+    f.perturbation = numberOr(fm, "perturbation", f.perturbation, kPositive);
+    f.tol = numberOr(fm, "tol", f.tol, kPositive);
+    if (auto v = optInteger(fm, "max_krylov", kAtLeast1)) f.max_krylov = static_cast<int>(*v);
+    if (f.modes == 0) f.modes = 12;
   }
 
   if (const Tree* n = m.get("integrator")) {

@@ -129,6 +129,7 @@ void OutputFolder::finish(const CaseSpec& spec, const AnalysisResult& result) {
     writeModesCsv(dir_, result, spec.rotor.omega_rad_s, !spec.analysis.modes.omega_sweep_rad_s.empty());
   if (result.periodic && result.periodic->have_output_revolution)
     writeHarmonicsCsv(dir_ + "/harmonics.csv", result);
+  if (!result.floquet.empty()) writeFloquetCsv(dir_ + "/floquet.csv", result);
   std::ofstream y(dir_ + "/run.yaml");
   writeRunYaml(y, spec, result);
   if (!y.flush()) throw writeError(dir_ + "/run.yaml");
@@ -143,6 +144,22 @@ void writeHarmonicsCsv(const std::string& path, const AnalysisResult& result) {
     std::fprintf(f, "%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
                  r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
   }
+  const bool bad = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || bad) throw writeError(path);
+}
+
+void writeFloquetCsv(const std::string& path, const AnalysisResult& result) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
+  std::fputs("mode,frequency_hz,frequency_per_rev,damping_ratio,kind,mbc,fixed_frequency_hz,"
+             "fixed_frequency_per_rev,real_1_s,imag_rad_s,multiplier_re,multiplier_im,multiplier_abs,"
+             "ritz_residual\n",
+             f);
+  for (const FloquetRecord& m : result.floquet)
+    std::fprintf(f, "%d,%.12g,%.12g,%.6g,%s,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.3g\n", m.mode,
+                 m.frequency_hz, m.frequency_per_rev, m.damping_ratio, m.kind.c_str(), m.mbc.c_str(),
+                 m.fixed_frequency_hz, m.fixed_frequency_per_rev, m.exponent.real(), m.exponent.imag(),
+                 m.multiplier.real(), m.multiplier.imag(), std::abs(m.multiplier), m.residual);
   const bool bad = std::ferror(f) != 0;
   if (std::fclose(f) != 0 || bad) throw writeError(path);
 }
@@ -251,7 +268,11 @@ void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r
     y << "periodic:\n";
     y << "  converged: " << (p.converged ? "true" : "false") << "\n";
     y << "  revolutions: " << p.revolutions << "  # of the final periodic solution\n";
+    y << "  method: " << p.method << "  # anderson: extrapolated revolutions " << p.extrapolations << "\n";
     y << "  steps_per_rev: " << p.steps_per_rev << "\n";
+    if (p.floquet)
+      y << "  floquet: {modes: " << r.floquet.size() << ", revolutions: " << p.floquet_revolutions
+        << ", arnoldi_dimension: " << p.floquet_krylov << ", wall_time_s: " << p.floquet_wall_s << "}\n";
     y << "  tolerances: {state: " << p.tol_state << ", CT_over_sigma: " << p.tol_CT_over_sigma
       << ", beta_deg: " << p.tol_beta_deg << "}\n";
     y << "  last_change: {state: " << p.change_state << ", CT_over_sigma: " << p.change_CT_over_sigma

@@ -10,6 +10,7 @@
 #include "analysis_setup.hpp"
 #include "channel_sampler.hpp"
 #include "rotorsim/simulation/rotor_analysis.hpp"
+#include "rotorsim/trim/floquet_analysis.hpp"
 #include "rotorsim/trim/harmonic_analysis.hpp"
 #include "rotorsim/trim/periodic_solver.hpp"
 #include "rotorsim/trim/rotor_march.hpp"
@@ -71,6 +72,9 @@ PeriodicOptions periodicOptions(const AnalysisSettings& spec) {
   const PeriodicSpec& p = spec.analysis.periodic;
   const bool trimming = spec.analysis.type == AnalysisSpec::Type::Trim;
   PeriodicOptions o;
+  o.method = p.method == PeriodicSpec::Method::Anderson ? PeriodicOptions::Method::Anderson
+                                                        : PeriodicOptions::Method::March;
+  o.memory = p.memory;
   o.tol_state = p.tol_state;
   o.tol_CT_over_sigma =
       trimming && !p.tol_CT_over_sigma_given ? 0.1 * spec.trim.tol_CT_over_sigma : p.tol_CT_over_sigma;
@@ -382,6 +386,49 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
       reason = e.what();
     }
   }
+  // Floquet stability of the final periodic state
+  PeriodicSummary ps_floquet;
+  if (spec.analysis.floquet.modes > 0 && have_revolution && !failed) {
+    const auto tf = std::chrono::steady_clock::now();
+    FloquetOptions fo;
+    fo.modes = spec.analysis.floquet.modes;
+    fo.perturbation = spec.analysis.floquet.perturbation;
+    fo.tol = spec.analysis.floquet.tol;
+    fo.max_krylov = spec.analysis.floquet.max_krylov;
+    try {
+      const FloquetResult fr = floquetAnalysis(march, final_periodic.start_of_last, fo);
+      ps_floquet.floquet = true;
+      ps_floquet.floquet_revolutions = fr.revolutions;
+      ps_floquet.floquet_krylov = fr.krylov_dimension;
+      if (!fr.ok) {
+        failed = true;
+        reason = fr.reason;
+      }
+      const double om = model.rotor.omega_rad_s / (2.0 * M_PI);
+      int k = 0;
+      for (const FloquetMode& m : fr.modes) {
+        FloquetRecord r;
+        r.mode = ++k;
+        r.multiplier = m.multiplier;
+        r.exponent = m.exponent;
+        r.frequency_hz = m.frequency_hz;
+        r.frequency_per_rev = m.frequency_hz / om;
+        r.damping_ratio = m.damping_ratio;
+        r.fixed_frequency_hz = m.fixed_frequency_hz;
+        r.fixed_frequency_per_rev = m.fixed_frequency_hz / om;
+        r.mbc = m.mbc;
+        r.kind = m.kind;
+        r.residual = m.residual;
+        if (!std::isfinite(r.frequency_hz) || !std::isfinite(r.damping_ratio))
+          throw NonFiniteOutput("non-finite Floquet exponent of mode " + std::to_string(k));
+        res.floquet.push_back(r);
+      }
+    } catch (const std::exception& e) {
+      failed = true;
+      reason = e.what();
+    }
+    ps_floquet.floquet_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
+  }
   const MarchStatistics& st = march.statistics();
   res.ok = !failed;
   res.reason = reason;
@@ -398,6 +445,12 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
   su.fillStatistics(rs, "march; the steady start uses full Newton");
 
   ps.converged = final_periodic.converged;
+  ps.method = popt.method == PeriodicOptions::Method::Anderson ? "anderson" : "march";
+  ps.extrapolations = final_periodic.extrapolations;
+  ps.floquet = ps_floquet.floquet;
+  ps.floquet_revolutions = ps_floquet.floquet_revolutions;
+  ps.floquet_krylov = ps_floquet.floquet_krylov;
+  ps.floquet_wall_s = ps_floquet.floquet_wall_s;
   ps.revolutions = final_periodic.revolutions;
   ps.steps_per_rev = S;
   ps.tol_state = popt.tol_state;

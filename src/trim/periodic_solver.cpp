@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <memory>
+
+#include "rotorsim/trim/revolution_map.hpp"
 
 namespace rotorsim {
 
@@ -10,6 +14,14 @@ PeriodicResult solvePeriodic(RotorMarch& march, const PeriodicOptions& opt,
                              const std::function<void(int, const RevolutionOutputs&)>& on_revolution) {
   PeriodicResult res;
   RevolutionOutputs prev;
+  const bool anderson = opt.method == PeriodicOptions::Method::Anderson && opt.memory > 0;
+  std::unique_ptr<RevolutionMap> map;
+  if (anderson) map = std::make_unique<RevolutionMap>(march);
+  struct Entry {
+    Eigen::VectorXd g, f;  // S(z_i), w∘(S(z_i) − z_i)
+  };
+  std::deque<Entry> hist;
+  double f_min = 0.0;
   for (int k = 1; k <= opt.max_revolutions; ++k) {
     res.start_of_last = march.snapshot();
     RevolutionOutputs out;
@@ -41,6 +53,37 @@ PeriodicResult solvePeriodic(RotorMarch& march, const PeriodicOptions& opt,
       return res;
     }
     prev = out;
+    if (anderson && k < opt.max_revolutions) {
+      const MarchSnapshot end = march.snapshot();
+      if (k == 1 || !RevolutionMap::sameReferences(res.start_of_last, end)) {
+        hist.clear();  // the control blend of the first revolution, or a moved reference
+        continue;
+      }
+      const Eigen::VectorXd& w = map->weights();
+      Entry e;
+      e.g = map->pack(end);
+      e.f = w.cwiseProduct(e.g - map->pack(res.start_of_last));
+      const double fn = e.f.norm();
+      if (!hist.empty() && fn > 10.0 * f_min) hist.clear();
+      if (hist.empty() || fn < f_min) f_min = fn;
+      hist.push_back(std::move(e));
+      while (static_cast<int>(hist.size()) > opt.memory + 1) hist.pop_front();
+      const auto mk = static_cast<Eigen::Index>(hist.size()) - 1;
+      if (mk < 1) continue;
+      Eigen::MatrixXd dF(hist.back().f.size(), mk), dG(hist.back().g.size(), mk);
+      for (Eigen::Index j = 0; j < mk; ++j) {
+        const auto i = static_cast<std::size_t>(j);
+        dF.col(j) = hist[i + 1].f - hist[i].f;
+        dG.col(j) = hist[i + 1].g - hist[i].g;
+      }
+      const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(hist.back().f);
+      if (!gamma.allFinite()) {
+        hist.clear();
+        continue;
+      }
+      march.restore(map->unpack(end, hist.back().g - dG * gamma));
+      ++res.extrapolations;
+    }
   }
   char buf[400];
   std::snprintf(buf, sizeof buf,

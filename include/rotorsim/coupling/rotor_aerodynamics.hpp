@@ -73,6 +73,10 @@ public:
   };
   State saveState() const;
   void restoreState(const State& s);
+  /// The inflow states of a snapshot as one vector (empty without an inflow model), and a copy of the
+  /// snapshot with them replaced (the periodic solver's extrapolation, trim/periodic_solver.hpp).
+  static Eigen::VectorXd inflowStates(const State& s);
+  static State withInflowStates(const State& s, const Eigen::VectorXd& v);
 
 private:
   double chordAt(double r) const;

@@ -55,6 +55,8 @@ private:
 void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& result);
 /// harmonics.csv: quantity, blade, n, cos, sin, amplitude, phase_deg.
 void writeHarmonicsCsv(const std::string& path, const AnalysisResult& result);
+/// floquet.csv (docs/case-format.md): one row per Floquet mode of the periodic state.
+void writeFloquetCsv(const std::string& path, const AnalysisResult& result);
 /// modes.csv (nominal spin rate) and fan_plot.csv (each spin rate of the sweep), if there are modes.
 void writeModesCsv(const std::string& dir, const AnalysisResult& result, double nominal_omega_rad_s,
                    bool fan_plot);

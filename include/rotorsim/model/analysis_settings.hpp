@@ -35,12 +35,23 @@ struct GeneralizedAlphaSpec {
 /// below which the response counts as periodic. Under trim, unset output tolerances are a tenth of the trim
 /// tolerances.
 struct PeriodicSpec {
+  enum class Method { March, Anderson };  // trim/periodic_solver.hpp
+  Method method = Method::Anderson;
+  int memory = 6;  // Anderson: revolutions kept
   double tol_state = 1.0e-4;  // ‖(X_k − X_{k−1})/scale‖_∞ at ψ = 0
   double tol_CT_over_sigma = 1.0e-6;
   double tol_beta_rad = 1.0e-3 * 3.14159265358979323846 / 180.0;
   bool tol_CT_over_sigma_given = false, tol_beta_given = false;
   int min_revolutions = 2;
   int max_revolutions = 60;  // per periodic solution
+};
+
+/// analysis.floquet (periodic | trim): Floquet stability of the final periodic state (trim/floquet_analysis.hpp).
+struct FloquetSpec {
+  int modes = 0;               // multipliers wanted; 0: no Floquet analysis
+  double perturbation = 1e-4;  // central-difference step in the revolution map's weighted coordinates
+  double tol = 1e-6;           // Ritz residual relative to |λ|
+  int max_krylov = 0;          // 0: 4·modes + 20
 };
 
 /// Top-level `trim` (analysis.type: trim): wind-tunnel trim of the controls to targets.
@@ -70,6 +81,7 @@ struct AnalysisSpec {
   double dt_s = 1.0e-3;
   double t_end_s = 1.0;
   NewtonSettings newton;
+  FloquetSpec floquet;
   InitialState initial_state = InitialState::Steady;
   int output_every = 1;
   LinearSolver linear_solver = LinearSolver::Klu;

@@ -53,7 +53,12 @@ struct RunStatistics {
 struct PeriodicSummary {
   bool converged = false;
   int revolutions = 0;  // of the final periodic solution
+  int extrapolations = 0;  // Anderson steps of the final periodic solution
+  std::string method;      // march | anderson
   int steps_per_rev = 0;
+  bool floquet = false;  // a Floquet analysis ran: its revolutions, Arnoldi dimension and wall time
+  int floquet_revolutions = 0, floquet_krylov = 0;
+  double floquet_wall_s = 0;
   double tol_state = 0, tol_CT_over_sigma = 0, tol_beta_deg = 0;
   double change_state = 0, change_CT_over_sigma = 0, change_beta0_deg = 0, change_beta1c_deg = 0,
          change_beta1s_deg = 0;
@@ -106,6 +111,16 @@ struct ModeRecord {
   std::string kind;  // flap, lag, torsion, axial, …
 };
 
+/// One Floquet mode of the periodic state (floquet.csv, trim/floquet_analysis.hpp).
+struct FloquetRecord {
+  int mode = 0;  // 1-based, in order of |s|
+  std::complex<double> multiplier, exponent;
+  double frequency_hz = 0, frequency_per_rev = 0, damping_ratio = 0;
+  double fixed_frequency_hz = 0, fixed_frequency_per_rev = 0;
+  std::string mbc, kind;
+  double residual = 0;
+};
+
 struct AnalysisResult {
   std::string analysis;  // static | transient | modes | periodic | trim
   bool ok = false;
@@ -124,6 +139,7 @@ struct AnalysisResult {
   std::optional<PeriodicSummary> periodic;
   std::optional<TrimSummary> trim;
   std::vector<ModeRecord> modes;  // nominal spin rate, then the fan plot's
+  std::vector<FloquetRecord> floquet;  // periodic | trim with analysis.floquet
 
   const ChannelTable& operator[](std::string_view table) const { return channels[table]; }
 };
