@@ -79,9 +79,9 @@ ArticulatedRootResidual<S> hubResidual(const ArticulatedRoot& a, const Swashplat
 }  // namespace
 
 struct HubEvaluation {
-  ArticulatedRootResidual<AD> res;       // with derivatives (a Jacobian evaluation)
-  ArticulatedRootResidual<double> val;   // values only
-  bool derivatives = false;              // which one the last evaluation filled
+  ArticulatedRootResidual<AD> res;      // with derivatives (a Jacobian evaluation)
+  ArticulatedRootResidual<double> val;  // values only
+  bool derivatives = false;             // which one the last evaluation filled
   double link() const { return derivatives ? res.link.value() : val.link; }
   double linkDirectionZ() const { return derivatives ? res.e(2).value() : val.e(2); }
 };

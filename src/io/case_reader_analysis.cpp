@@ -62,10 +62,9 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     if (!periodic)
       fail(m.keyPos("periodic"), m.at("periodic"),
            "periodic settings given but analysis type is '" + type + "'", "type: periodic or trim");
-    const MapView pm =
-        map(*n, m.at("periodic"),
-            {"method", "memory", "tol_state", "tol_CT_over_sigma", "tol_beta_deg", "min_revolutions",
-             "max_revolutions"});
+    const MapView pm = map(*n, m.at("periodic"),
+                           {"method", "memory", "tol_state", "tol_CT_over_sigma", "tol_beta_deg",
+                            "min_revolutions", "max_revolutions"});
     PeriodicSpec& p = a.periodic;
     p.method = choiceOr(pm, "method", {"anderson", "march"}, "anderson") == "anderson"
                    ? PeriodicSpec::Method::Anderson
@@ -88,8 +87,8 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
 
   if (const Tree* n = m.get("floquet")) {
     if (!periodic)
-      fail(m.keyPos("floquet"), m.at("floquet"),
-           "floquet settings given but analysis type is '" + type + "'", "type: periodic or trim");
+      fail(m.keyPos("floquet"), m.at("floquet"), "floquet settings given but analysis type is '" + type + "'",
+           "type: periodic or trim");
     const MapView fm = map(*n, m.at("floquet"), {"modes", "perturbation", "tol", "max_krylov"});
     FloquetSpec& f = a.floquet;
     if (auto v = optInteger(fm, "modes", kAtLeast1)) f.modes = static_cast<int>(*v);

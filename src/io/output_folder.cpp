@@ -151,10 +151,11 @@ void writeHarmonicsCsv(const std::string& path, const AnalysisResult& result) {
 void writeFloquetCsv(const std::string& path, const AnalysisResult& result) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot open " + path + " for writing");
-  std::fputs("mode,frequency_hz,frequency_per_rev,damping_ratio,kind,mbc,fixed_frequency_hz,"
-             "fixed_frequency_per_rev,real_1_s,imag_rad_s,multiplier_re,multiplier_im,multiplier_abs,"
-             "ritz_residual\n",
-             f);
+  std::fputs(
+      "mode,frequency_hz,frequency_per_rev,damping_ratio,kind,mbc,fixed_frequency_hz,"
+      "fixed_frequency_per_rev,real_1_s,imag_rad_s,multiplier_re,multiplier_im,multiplier_abs,"
+      "ritz_residual\n",
+      f);
   for (const FloquetRecord& m : result.floquet)
     std::fprintf(f, "%d,%.12g,%.12g,%.6g,%s,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.3g\n", m.mode,
                  m.frequency_hz, m.frequency_per_rev, m.damping_ratio, m.kind.c_str(), m.mbc.c_str(),

@@ -157,15 +157,15 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(1, std::string("periodic: {method: ") +
                 (p.method == PeriodicSpec::Method::Anderson ? "anderson" : "march") +
                 ", memory: " + std::to_string(p.memory) + ", tol_state: " + yamlDouble(p.tol_state) +
-                ", tol_CT_over_sigma: " +
-                yamlDouble(p.tol_CT_over_sigma) + ", tol_beta_rad: " + yamlDouble(p.tol_beta_rad) +
-                ", min_revolutions: " + std::to_string(p.min_revolutions) +
+                ", tol_CT_over_sigma: " + yamlDouble(p.tol_CT_over_sigma) + ", tol_beta_rad: " +
+                yamlDouble(p.tol_beta_rad) + ", min_revolutions: " + std::to_string(p.min_revolutions) +
                 ", max_revolutions: " + std::to_string(p.max_revolutions) + ", tol_CT_over_sigma_given: " +
                 boolName(p.tol_CT_over_sigma_given) + ", tol_beta_given: " + boolName(p.tol_beta_given) +
                 "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
-  o.line(1, "floquet: {modes: " + std::to_string(a.floquet.modes) +
-                ", perturbation: " + yamlDouble(a.floquet.perturbation) + ", tol: " + yamlDouble(a.floquet.tol) +
-                ", max_krylov: " + std::to_string(a.floquet.max_krylov) + "}  # modes 0: no Floquet analysis");
+  o.line(1,
+         "floquet: {modes: " + std::to_string(a.floquet.modes) +
+             ", perturbation: " + yamlDouble(a.floquet.perturbation) + ", tol: " + yamlDouble(a.floquet.tol) +
+             ", max_krylov: " + std::to_string(a.floquet.max_krylov) + "}  # modes 0: no Floquet analysis");
   o.line(1, "modes: {count: " + std::to_string(a.modes.count) +
                 ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) + "}");
   o.line(1, std::string("integrator: ") + integratorName(a.integrator));

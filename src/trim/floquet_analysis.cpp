@@ -89,7 +89,8 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
   Eigen::VectorXd y(n);
   bool done = false;
   for (int j = 0; j < m_max && !done; ++j) {
-    if (!apply(V.col(j), y)) return fail("a revolution of the Floquet analysis failed: " + march.failure().reason);
+    if (!apply(V.col(j), y))
+      return fail("a revolution of the Floquet analysis failed: " + march.failure().reason);
     for (int pass = 0; pass < 2; ++pass)  // classical Gram–Schmidt, twice
       for (int i = 0; i <= j; ++i) {
         const double h = V.col(i).dot(y);
@@ -112,7 +113,8 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
       const double r = invariant ? 0.0 : std::abs(H(j + 1, j) * yk(m - 1)) / std::max(std::abs(th), 1e-300);
       all.push_back({th, yk, r});
     }
-    std::sort(all.begin(), all.end(), [](const Ritz& a, const Ritz& b) { return std::abs(a.theta) > std::abs(b.theta); });
+    std::sort(all.begin(), all.end(),
+              [](const Ritz& a, const Ritz& b) { return std::abs(a.theta) > std::abs(b.theta); });
     ritz.clear();
     bool all_converged = true;
     for (const Ritz& r : all) {
@@ -164,7 +166,9 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
     for (int b = 0; b < nb; ++b) {
       int found = -1;
       for (int k = 0; k < nd; ++k)
-        if (bl[static_cast<std::size_t>(k)] == b && loc[static_cast<std::size_t>(k)] == loc[static_cast<std::size_t>(blade0[l])]) found = k;
+        if (bl[static_cast<std::size_t>(k)] == b &&
+            loc[static_cast<std::size_t>(k)] == loc[static_cast<std::size_t>(blade0[l])])
+          found = k;
       if (found < 0) mbc_ok = false;
       same[l].push_back(found);
     }
@@ -219,7 +223,8 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
     std::vector<double> share(static_cast<std::size_t>(nb), 0.0);
     for (std::size_t c = 0; c < rot_cols.size(); ++c)
       share[static_cast<std::size_t>(bl[static_cast<std::size_t>(rot_cols[c])])] +=
-          qr.col(static_cast<Eigen::Index>(c)).squaredNorm() * wr(static_cast<Eigen::Index>(c)) * wr(static_cast<Eigen::Index>(c));
+          qr.col(static_cast<Eigen::Index>(c)).squaredNorm() * wr(static_cast<Eigen::Index>(c)) *
+          wr(static_cast<Eigen::Index>(c));
     const int bmax = static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
     {
       Eigen::VectorXcd shape = Eigen::VectorXcd::Zero(sys.blade(bmax).size());
@@ -228,7 +233,8 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
       md.kind = beamModeKind(sys.blade(bmax), sys.part(start.x, bmax), shape);
     }
     if (mbc_ok) {
-      // multiblade coordinates of every local unknown: groups 0 (collective), 1 … nc (cyclic), nc+1 (differential)
+      // multiblade coordinates of every local unknown: groups 0 (collective), 1 … nc (cyclic), nc+1
+      // (differential)
       const int nc = (nb - 1) / 2;
       const bool even = nb % 2 == 0;
       const int groups = 1 + nc + (even ? 1 : 0);
@@ -255,7 +261,8 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
       int gbest = 0;
       double ebest = -1;
       for (int gi = 0; gi < groups; ++gi) {
-        const Eigen::VectorXd wg = (gi >= 1 && gi <= nc) ? Eigen::VectorXd(wl.replicate(1, 2).transpose().reshaped()) : wl;
+        const Eigen::VectorXd wg =
+            (gi >= 1 && gi <= nc) ? Eigen::VectorXd(wl.replicate(1, 2).transpose().reshaped()) : wl;
         const double e = (g[static_cast<std::size_t>(gi)] * wg.cast<cd>().asDiagonal()).squaredNorm();
         if (e > ebest) {
           ebest = e;
@@ -278,8 +285,9 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
     }
     res.modes.push_back(md);
   }
-  std::sort(res.modes.begin(), res.modes.end(),
-            [](const FloquetMode& a, const FloquetMode& b) { return std::abs(a.exponent) < std::abs(b.exponent); });
+  std::sort(res.modes.begin(), res.modes.end(), [](const FloquetMode& a, const FloquetMode& b) {
+    return std::abs(a.exponent) < std::abs(b.exponent);
+  });
   march.restore(start);
   res.ok = true;
   return res;

@@ -40,9 +40,10 @@ std::string num(double v) {
 
 std::string rigCase(double mu, int steps_per_rev, double theta0) {
   std::ostringstream y;
-  y << "schema_version: 1\nname: rigid_floquet\nanalysis:\n  type: periodic\n  steps_per_rev: " << steps_per_rev
-    << "\n  initial_state: steady\n"
-    << "  periodic: {tol_state: 1.0e-9, tol_CT_over_sigma: 1.0e-11, tol_beta_deg: 1.0e-8, max_revolutions: 60}\n"
+  y << "schema_version: 1\nname: rigid_floquet\nanalysis:\n  type: periodic\n  steps_per_rev: "
+    << steps_per_rev << "\n  initial_state: steady\n"
+    << "  periodic: {tol_state: 1.0e-9, tol_CT_over_sigma: 1.0e-11, tol_beta_deg: 1.0e-8, max_revolutions: "
+       "60}\n"
     << "  floquet: {modes: 4}\n"
     << "flight: {air_density_kg_m3: " << num(kRho) << ", advance_ratio: " << num(mu)
     << ", shaft_angle_deg: 0.0, climb_speed_m_s: " << num(kLambda * kOmega * kR) << "}\n"
@@ -51,12 +52,14 @@ std::string rigCase(double mu, int steps_per_rev, double theta0) {
     << "      - {type: pitch, radius_m: 0.0}\n"
     << "  control:\n    pitch_horn: {attach_m: [0.0, " << num(kHorn) << ", 0.0]}\n"
     << "    pitch_link: {stiffness_N_m: 1.0e9, lower_end_m: [0.0, " << num(kHorn) << ", " << num(-kLink)
-    << "]}\n    controls: {collective_deg: " << num(theta0 / kDeg) << ", cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}\n"
+    << "]}\n    controls: {collective_deg: " << num(theta0 / kDeg)
+    << ", cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}\n"
     << "  aero:\n    chord_m: " << num(kChord) << "\n"
     << "    airfoil: {linear: {cl_alpha_per_rad: " << num(kA) << ", alpha0_deg: 0.0, cd0: 0.0, cm0: 0.0}}\n"
     << "    root_cutout_m: " << num(kCutout) << "\n    tip_loss: none\n    gauss_points: " << kGauss << "\n"
     << "  inflow: {model: none}\n  blade:\n    root_radius_m: 0.0\n    elements: " << kElements << "\n"
-    << "    sections:\n      - r_m: 0.0\n        stiffness_diag: [1.0e9, 1.0e20, 1.0e20, 1.0e7, 1.0e7, 1.0e8]\n"
+    << "    sections:\n      - r_m: 0.0\n        stiffness_diag: [1.0e9, 1.0e20, 1.0e20, 1.0e7, 1.0e7, "
+       "1.0e8]\n"
     << "        mass_per_length_kg_m: " << num(kMass) << "\n        inertia_diag: [2.0e-8, 1.0e-8, 1.0e-8]\n";
   return y.str();
 }
@@ -157,11 +160,14 @@ TEST_CASE("Floquet: in hover the exponents equal the modes of the constant-coeff
   // ~ (ωΔt)³: below 1e-3 relative for ω ≤ 3/rev at 720 steps/rev).
   const std::string file = std::string(ROTORSIM_SOURCE_DIR) + "/cases/seed_articulated_rotor_vacuum.yaml";
   const CaseSpec mspec = readCase(file, {"rotor.blades=1", "analysis={type: modes}"});
-  const AnalysisResult modes = RotorAnalysis(RotorModel::fromCase(mspec), AnalysisSettings::fromCase(mspec)).modes();
+  const AnalysisResult modes =
+      RotorAnalysis(RotorModel::fromCase(mspec), AnalysisSettings::fromCase(mspec)).modes();
   REQUIRE(modes.ok);
-  const CaseSpec pspec = readCase(file, {"rotor.blades=1", "analysis={type: periodic, integrator: bdf2, "
+  const CaseSpec pspec = readCase(file, {"rotor.blades=1",
+                                         "analysis={type: periodic, integrator: bdf2, "
                                          "steps_per_rev: 720, initial_state: steady, floquet: {modes: 3}}"});
-  const AnalysisResult fl = RotorAnalysis(RotorModel::fromCase(pspec), AnalysisSettings::fromCase(pspec)).periodic();
+  const AnalysisResult fl =
+      RotorAnalysis(RotorModel::fromCase(pspec), AnalysisSettings::fromCase(pspec)).periodic();
   INFO(fl.reason);
   REQUIRE(fl.ok);
   REQUIRE(fl.floquet.size() >= 2);
@@ -169,7 +175,8 @@ TEST_CASE("Floquet: in hover the exponents equal the modes of the constant-coeff
     // the mode of the modal analysis nearest in s
     const ModeRecord* best = nullptr;
     for (const ModeRecord& m : modes.modes)
-      if (!m.fan_plot && (!best || std::abs(m.eigenvalue - f.exponent) < std::abs(best->eigenvalue - f.exponent)))
+      if (!m.fan_plot &&
+          (!best || std::abs(m.eigenvalue - f.exponent) < std::abs(best->eigenvalue - f.exponent)))
         best = &m;
     REQUIRE(best);
     INFO("Floquet " << f.kind << " s = " << f.exponent << " (" << f.frequency_per_rev << "/rev, zeta "

@@ -37,7 +37,7 @@ struct GeneralizedAlphaSpec {
 struct PeriodicSpec {
   enum class Method { March, Anderson };  // trim/periodic_solver.hpp
   Method method = Method::Anderson;
-  int memory = 6;  // Anderson: revolutions kept
+  int memory = 6;             // Anderson: revolutions kept
   double tol_state = 1.0e-4;  // ‖(X_k − X_{k−1})/scale‖_∞ at ψ = 0
   double tol_CT_over_sigma = 1.0e-6;
   double tol_beta_rad = 1.0e-3 * 3.14159265358979323846 / 180.0;
@@ -46,7 +46,8 @@ struct PeriodicSpec {
   int max_revolutions = 60;  // per periodic solution
 };
 
-/// analysis.floquet (periodic | trim): Floquet stability of the final periodic state (trim/floquet_analysis.hpp).
+/// analysis.floquet (periodic | trim): Floquet stability of the final periodic state
+/// (trim/floquet_analysis.hpp).
 struct FloquetSpec {
   int modes = 0;               // multipliers wanted; 0: no Floquet analysis
   double perturbation = 1e-4;  // central-difference step in the revolution map's weighted coordinates

@@ -52,7 +52,7 @@ struct RunStatistics {
 /// revolution.
 struct PeriodicSummary {
   bool converged = false;
-  int revolutions = 0;  // of the final periodic solution
+  int revolutions = 0;     // of the final periodic solution
   int extrapolations = 0;  // Anderson steps of the final periodic solution
   std::string method;      // march | anderson
   int steps_per_rev = 0;
@@ -138,7 +138,7 @@ struct AnalysisResult {
   std::vector<HarmonicRecord> harmonics;  // periodic | trim: every quantity, n = 0 … n_max
   std::optional<PeriodicSummary> periodic;
   std::optional<TrimSummary> trim;
-  std::vector<ModeRecord> modes;  // nominal spin rate, then the fan plot's
+  std::vector<ModeRecord> modes;       // nominal spin rate, then the fan plot's
   std::vector<FloquetRecord> floquet;  // periodic | trim with analysis.floquet
 
   const ChannelTable& operator[](std::string_view table) const { return channels[table]; }

@@ -27,10 +27,10 @@
 namespace rotorsim {
 
 struct FloquetOptions {
-  int modes = 12;              // multipliers wanted (a conjugate pair counts once)
-  double perturbation = 1e-4;  // ε, in the weighted coordinates of the revolution map
-  double tol = 1e-6;           // Ritz residual relative to |λ|
-  int max_krylov = 0;          // Arnoldi dimension bound (0: 4·modes + 20, at most the map's size)
+  int modes = 12;                // multipliers wanted (a conjugate pair counts once)
+  double perturbation = 1e-4;    // ε, in the weighted coordinates of the revolution map
+  double tol = 1e-6;             // Ritz residual relative to |λ|
+  int max_krylov = 0;            // Arnoldi dimension bound (0: 4·modes + 20, at most the map's size)
   double min_multiplier = 1e-8;  // |λ| below this is a mode that dies within the revolution: not reported
 };
 
@@ -39,9 +39,10 @@ struct FloquetMode {
   std::complex<double> exponent;  // s in the rotating (blade) frame, 1/s
   double frequency_hz = 0, damping_ratio = 0;
   double fixed_frequency_hz = 0;  // of the multiblade coordinates (equal to the rotating one for 1 blade)
-  std::string mbc;                // blade | collective | cyclic_progressive | cyclic_regressive | reactionless | differential
-  std::string kind;               // flap, lag, torsion, axial (the blade with the largest share)
-  double residual = 0;            // Ritz residual over |λ|
+  std::string
+      mbc;  // blade | collective | cyclic_progressive | cyclic_regressive | reactionless | differential
+  std::string kind;     // flap, lag, torsion, axial (the blade with the largest share)
+  double residual = 0;  // Ritz residual over |λ|
 };
 
 struct FloquetResult {

@@ -35,7 +35,7 @@ struct PeriodicResult {
   bool converged = false;
   bool step_failed = false;  // a time step failed (march.failure() has where and why)
   int revolutions = 0;
-  int extrapolations = 0;  // Anderson steps taken (revolutions started from an extrapolated state)
+  int extrapolations = 0;       // Anderson steps taken (revolutions started from an extrapolated state)
   RevolutionOutputs last;       // outputs of the last revolution
   RevolutionOutputs change;     // |last − previous|, state_change of the last revolution
   MarchSnapshot start_of_last;  // the march at the start of the last revolution (to re-run it)
