@@ -114,6 +114,11 @@ PetersHeInflow::PetersHeInflow(const PetersHeOptions& o) : opt_(o) {
         B_(i, 2) = -4.0 * s;
     }
   }
+  pow_ = Eigen::VectorXd::Zero(std::max(expA_.size() ? expA_.maxCoeff() : 0, expB_.size() ? expB_.maxCoeff() : 0) + 1);
+  int max_r = 0;
+  for (int i = 0; i < n_; ++i) max_r = std::max(max_r, harmonic(i));
+  cos_ = Eigen::VectorXd::Ones(max_r + 1);
+  sin_ = Eigen::VectorXd::Zero(max_r + 1);
   x_ = State::Zero(n_);
   tau_ = Eigen::VectorXd::Zero(n_);
   tau_prev_ = tau_;
@@ -143,8 +148,9 @@ int PetersHeInflow::index(int r, int j, bool sine) const {
 void PetersHeInflow::lMatrix(double X, Matrix& L, Matrix* dL) const {
   if (L.rows() != n_ || L.cols() != n_) L.resize(n_, n_);
   if (dL && (dL->rows() != n_ || dL->cols() != n_)) dL->resize(n_, n_);
-  auto pw = [X](int k) { return k == 0 ? 1.0 : std::pow(X, k); };
-  auto dpw = [X](int k) { return k == 0 ? 0.0 : k * std::pow(X, k - 1); };
+  for (Eigen::Index k = 1; k < pow_.size(); ++k) pow_(k) = std::pow(X, static_cast<int>(k));
+  auto pw = [this](int k) { return k == 0 ? 1.0 : pow_(k); };
+  auto dpw = [this](int k) { return k == 0 ? 0.0 : k * (k == 1 ? 1.0 : pow_(k - 1)); };
   for (int i = 0; i < n_; ++i)
     for (int k = 0; k < n_; ++k) {
       const double G = Gamma_(i, k);
@@ -171,11 +177,19 @@ double PetersHeInflow::shapeValue(int i, double rbar) const {
   return s;
 }
 
+void PetersHeInflow::trig(double psi) const {
+  for (Eigen::Index r = 1; r < cos_.size(); ++r) {
+    cos_(r) = std::cos(static_cast<int>(r) * psi);
+    sin_(r) = std::sin(static_cast<int>(r) * psi);
+  }
+}
+
 void PetersHeInflow::addSectionLoad(double rbar, double psi, double lift_dr, Eigen::VectorXd& tau) const {
+  trig(psi);
   for (int i = 0; i < n_; ++i) {
     const int r = harmonic(i);
     const double a = r == 0 ? 1.0 / (2.0 * kPi) : 1.0 / kPi;
-    const double t = r == 0 ? 1.0 : (isSine(i) ? std::sin(r * psi) : std::cos(r * psi));
+    const double t = r == 0 ? 1.0 : (isSine(i) ? sin_(r) : cos_(r));
     tau(i) += a * lift_dr * shapeValue(i, rbar) * t;
   }
 }
@@ -308,10 +322,11 @@ bool PetersHeInflow::step(double dt, const InflowInput& in, const Eigen::VectorX
 }
 
 double PetersHeInflow::inflow(const State& x, double rbar, double psi) const {
+  trig(psi);
   double s = 0.0;
   for (int i = 0; i < n_; ++i) {
     const int r = harmonic(i);
-    const double t = r == 0 ? 1.0 : (isSine(i) ? std::sin(r * psi) : std::cos(r * psi));
+    const double t = r == 0 ? 1.0 : (isSine(i) ? sin_(r) : cos_(r));
     s += shapeValue(i, rbar) * t * x(i);
   }
   return s;
@@ -319,9 +334,10 @@ double PetersHeInflow::inflow(const State& x, double rbar, double psi) const {
 
 void PetersHeInflow::inflowGradient(double rbar, double psi, State& g) const {
   if (g.size() != n_) g.resize(n_);
+  trig(psi);
   for (int i = 0; i < n_; ++i) {
     const int r = harmonic(i);
-    g(i) = shapeValue(i, rbar) * (r == 0 ? 1.0 : (isSine(i) ? std::sin(r * psi) : std::cos(r * psi)));
+    g(i) = shapeValue(i, rbar) * (r == 0 ? 1.0 : (isSine(i) ? sin_(r) : cos_(r)));
   }
 }
 
