@@ -20,12 +20,20 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)  # cmake/FindSuiteSparse.cmake
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida nvecserial sunmatrixsparse sunlinsolklu)
 find_package(yaml-cpp 0.7 REQUIRED)
+# Spectra (header-only Arnoldi on Eigen, Debian libspectra-dev): the sparse modal solver, private to the library.
+find_path(SPECTRA_INCLUDE_DIR NAMES Spectra/GenEigsSolver.h DOC "Spectra headers (libspectra-dev)")
+if(NOT SPECTRA_INCLUDE_DIR)
+  message(FATAL_ERROR "Spectra not found (Spectra/GenEigsSolver.h): install Debian's libspectra-dev "
+    "(bash scripts/setup.sh deps) or pass -DSPECTRA_INCLUDE_DIR=<dir containing Spectra/>")
+endif()
 
 # ---- Warnings and sanitizers (for this project's own targets only; not exported) ---------------------------
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 false positive inside libstdc++ (std::string operator+/insert at -O2), GCC bug 105651.
   add_compile_options(-Wno-restrict)
+  # GCC 12 false positive in Eigen's aligned_free inlined into Spectra's UpperHessenbergEigen (the one user).
+  set_source_files_properties(src/solve/modal_analysis.cpp PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
 endif()
 if(ROTORSIM_WERROR)
   add_compile_options(-Werror)
@@ -41,6 +49,7 @@ include(GNUInstallDirs)
 file(GLOB_RECURSE ROTORSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rotorsim_lib STATIC ${ROTORSIM_SOURCES})
 add_library(rotorsim::rotorsim ALIAS rotorsim_lib)
+target_include_directories(rotorsim_lib SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
 set_target_properties(rotorsim_lib PROPERTIES OUTPUT_NAME rotorsim EXPORT_NAME rotorsim)
 target_include_directories(rotorsim_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

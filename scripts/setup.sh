@@ -23,7 +23,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 # Everything the build and the tests need, from Debian's own packages (see README.md).
-packages=(g++ make cmake libeigen3-dev libsuitesparse-dev libsundials-dev libyaml-cpp-dev catch2)
+packages=(g++ make cmake libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev libyaml-cpp-dev catch2)
 default_case=cases/seed_rotating_beam.yaml
 build_dir=${ROTORSIM_BUILD_DIR:-build}
 jobs=${JOBS:-2}

@@ -25,8 +25,14 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     if (a.type != AnalysisSpec::Type::Modes)
       fail(m.keyPos("modes"), m.at("modes"), "modes settings given but analysis type is '" + type + "'",
            "type: modes");
-    const MapView mm = map(*n, m.at("modes"), {"count", "omega_sweep_rad_s", "omega_sweep_rpm"});
+    const MapView mm =
+        map(*n, m.at("modes"), {"count", "omega_sweep_rad_s", "omega_sweep_rpm", "solver", "target_hz"});
     if (auto v = optInteger(mm, "count", kAtLeast1)) a.modes.count = static_cast<int>(*v);
+    if (const Tree* v = mm.get("solver"))
+      a.modes.solver = choice(*v, mm.at("solver"), {"sparse", "dense"}) == "dense"
+                           ? ModesSpec::Solver::Dense
+                           : ModesSpec::Solver::Sparse;
+    a.modes.target_hz = numberOr(mm, "target_hz", a.modes.target_hz, kNonNegative);
     const Tree* rad = mm.get("omega_sweep_rad_s");
     const Tree* rpm = mm.get("omega_sweep_rpm");
     if (rad && rpm)

@@ -161,7 +161,9 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
                 boolName(p.tol_CT_over_sigma_given) + ", tol_beta_given: " + boolName(p.tol_beta_given) +
                 "}  # under trim, output tolerances not given are a tenth of the trim tolerances");
   o.line(1, "modes: {count: " + std::to_string(a.modes.count) +
-                ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) + "}");
+                ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) +
+                ", solver: " + (a.modes.solver == ModesSpec::Solver::Dense ? "dense" : "sparse") +
+                ", target_hz: " + yamlDouble(a.modes.target_hz) + "}");
   o.line(1, std::string("integrator: ") + integratorName(a.integrator));
   o.line(1, "ida: {rtol: " + yamlDouble(a.ida.rtol) + ", atol: " + yamlDouble(a.ida.atol) +
                 ", max_order: " + std::to_string(a.ida.max_order) +

@@ -211,6 +211,7 @@ struct ModalRun {
   Eigen::VectorXd x;
   std::vector<Mode> modes;
   std::vector<const char*> kinds;
+  std::vector<std::string> warnings;
 };
 
 /// Modes about the steady state of one blade at spin rate omega: with a fixed hub and a prescribed
@@ -236,7 +237,13 @@ ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double
     mr.reason = "steady solve at omega = " + std::to_string(omega) + " rad/s failed: " + st.reason;
     return mr;
   }
-  mr.modes = modalAnalysis(sys, *lin, 0.0, mr.x, s.analysis.modes.count);
+  ModalOptions mo;
+  mo.count = s.analysis.modes.count;
+  mo.solver = s.analysis.modes.solver;
+  mo.target_hz = s.analysis.modes.target_hz;
+  ModalResult modal = modalAnalysis(sys, *lin, 0.0, mr.x, mo);
+  mr.modes = std::move(modal.modes);
+  for (auto& w : modal.warnings) mr.warnings.push_back("omega = " + std::to_string(omega) + " rad/s: " + w);
   for (const auto& m : mr.modes) mr.kinds.push_back(beamModeKind(sys, mr.x, m.shape));
   mr.ok = true;
   return mr;
@@ -249,8 +256,11 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
   AnalysisResult res;
   res.analysis = "modes";
   res.method_note =
-      "shift-invert of the linearised pencil A x = -s B x about the steady state; infinite eigenvalues "
-      "(algebraic rows) dropped";
+      std::string(s.analysis.modes.solver == ModesSpec::Solver::Sparse
+                      ? "shift-invert Arnoldi (Spectra) on the sparse"
+                      : "shift-invert, dense eigensolution of the") +
+      " linearised pencil A x = -s B x about the steady state; infinite eigenvalues (algebraic rows) "
+      "dropped";
   const std::vector<std::string> cols{"mode", "frequency_hz",         "frequency_per_rev", "damping_ratio",
                                       "kind", "natural_frequency_hz", "real_1_s",          "imag_rad_s"};
   try {
@@ -275,6 +285,7 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
       sampler.sample(*rotor, 0.0, nominal.x, Eigen::VectorXd::Zero(nominal.x.size()));
     }
     auto records = [&](const ModalRun& mr, double om, bool fan) {
+      res.warnings.insert(res.warnings.end(), mr.warnings.begin(), mr.warnings.end());
       for (std::size_t k = 0; k < mr.modes.size(); ++k) {
         const auto& m = mr.modes[k];
         ModeRecord r;

@@ -739,3 +739,20 @@ TEST_CASE("resolved case writer: SI echo with full precision", "[unit]") {
   CHECK(yamlDouble(-0.0) == "0.0");
   CHECK_THAT(text, Contains("- [0.5, 0.0, 0.0, 0.0, 0.0, 0.0]"));  // no "-0.0"
 }
+
+TEST_CASE("case reader: modes.solver and modes.target_hz", "[unit]") {
+  const auto modes = [](const std::string& settings) {
+    return edit("  type: transient\n", "  type: modes\n  modes: " + settings + "\n");
+  };
+  const CaseSpec d = readCaseText(modes("{count: 4}"), "m.yaml");
+  CHECK(d.analysis.modes.solver == ModesSpec::Solver::Sparse);
+  CHECK(d.analysis.modes.target_hz == 0.0);
+  const CaseSpec c = readCaseText(modes("{solver: dense, target_hz: 12.5}"), "m.yaml");
+  CHECK(c.analysis.modes.solver == ModesSpec::Solver::Dense);
+  CHECK(c.analysis.modes.target_hz == 12.5);
+  CHECK(readCaseText(modes("{solver: sparse}"), "m.yaml").analysis.modes.solver == ModesSpec::Solver::Sparse);
+  const InputError s = errorOf([&] { readCaseText(modes("{solver: arpack}"), "s.yaml"); });
+  checkError(s, "s.yaml", 4, "analysis.modes.solver", "unknown value 'arpack'", "sparse");
+  const InputError t = errorOf([&] { readCaseText(modes("{target_hz: -1}"), "t.yaml"); });
+  checkError(t, "t.yaml", 4, "analysis.modes.target_hz", "out of range: -1", ">= 0");
+}

@@ -249,6 +249,8 @@ void checkEcho(const CaseSpec& c) {
   e.boolean("analysis.periodic.tol_beta_given", a.periodic.tol_beta_given);
   e.integer("analysis.modes.count", a.modes.count);
   e.vec("analysis.modes.omega_sweep_rad_s", a.modes.omega_sweep_rad_s);
+  e.text("analysis.modes.solver", a.modes.solver == ModesSpec::Solver::Dense ? "dense" : "sparse");
+  e.num("analysis.modes.target_hz", a.modes.target_hz);
   e.text("analysis.integrator", integratorName(a.integrator));
   e.num("analysis.ida.rtol", a.ida.rtol);
   e.num("analysis.ida.atol", a.ida.atol);
@@ -446,6 +448,8 @@ TEST_CASE("resolved case writer: every branch, distinct values", "[unit]") {
   a.generalized_alpha.rho_inf = v();
   a.modes.count = 7;
   a.modes.omega_sweep_rad_s = {v(), v(), v()};
+  a.modes.solver = ModesSpec::Solver::Dense;
+  a.modes.target_hz = v();
   a.periodic.tol_CT_over_sigma_given = true;
   a.periodic.tol_beta_given = true;
   a.periodic.tol_state = v();

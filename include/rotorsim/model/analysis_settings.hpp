@@ -14,6 +14,10 @@ struct NewtonSettings {
 struct ModesSpec {
   int count = 20;                         // modes written per spin rate
   std::vector<double> omega_sweep_rad_s;  // fan plot spin rates; empty: only rotor.omega_rad_s
+  /// sparse: shift-invert Arnoldi for the `count` modes nearest the shift; dense: all modes (reference)
+  enum class Solver { Sparse, Dense };
+  Solver solver = Solver::Sparse;
+  double target_hz = 0.0;  // modes nearest s = i 2π target_hz; 0: the lowest |s|
 };
 
 /// analysis.integrator: ida — SUNDIALS IDA settings.
