@@ -145,6 +145,19 @@ private:
   mutable bool ok_ = true;
 };
 
+/// GenEigsSolver that also tells the smallest |θ| among the wanted Ritz values that did not converge.
+class Arnoldi : public Spectra::GenEigsSolver<ShiftInvertOp> {
+public:
+  using Spectra::GenEigsSolver<ShiftInvertOp>::GenEigsSolver;
+  double largestUnconverged() const {  // 0 if all converged
+    const Eigen::VectorXcd conv = eigenvalues();
+    double t = 0.0;
+    for (Eigen::Index i = 0; i < m_nev; ++i)
+      if (!(conv.array() == m_ritz_val[i]).any()) t = std::max(t, std::abs(m_ritz_val[i]));
+    return t;
+  }
+};
+
 /// Fill the real form of A + σB = (A + σ_r B) + iω B (2n) on the pattern declared by realForm().
 void fillRealForm(const Pencil& p, double sr, double w, const std::vector<int>& idx, BlockSparseMatrix& M) {
   const std::size_t nz = p.a.size();
@@ -205,14 +218,17 @@ std::optional<std::vector<Mode>> sparseModes(const Pencil& p, BlockSparseMatrix&
     const int dim = static_cast<int>(op.rows());
     // Ritz values wanted: 2 per conjugate pair (the real form doubles again), a margin of 4 pairs.
     int nev = (cplx ? 2 : 1) * (2 * o.count + 8);
-    for (int attempt = 0; attempt < 3; ++attempt, nev *= 2) {
+    for (int attempt = 0; attempt < 4; ++attempt) {
       if (nev > dim - 2) break;
       const int ncv = std::min(dim, std::max(2 * nev + 1, nev + 20));
-      Spectra::GenEigsSolver<ShiftInvertOp> eigs(op, nev, ncv);
+      Arnoldi eigs(op, nev, ncv);
       eigs.init();
-      eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-13);
+      eigs.compute(Spectra::SortRule::LargestMagn, 50, 1e-13);  // converges in 2–3 restarts
       products += static_cast<int>(eigs.num_operations());
-      if (eigs.info() != Spectra::CompInfo::Successful || !op.ok()) {
+      // A Ritz value at the end of the wanted set, close to the next eigenvalue, may not converge: the
+      // converged ones are used if they lie well inside it (|μ| > 1.01 × its |θ|).
+      const double unconv = eigs.largestUnconverged();
+      if (!op.ok() || eigs.eigenvalues().size() == 0) {
         reason = "Arnoldi did not converge (" + std::to_string(eigs.eigenvalues().size()) + " of " +
                  std::to_string(nev) + " Ritz values)";
         return std::nullopt;
@@ -221,10 +237,12 @@ std::optional<std::vector<Mode>> sparseModes(const Pencil& p, BlockSparseMatrix&
       const Eigen::MatrixXcd vec = eigs.eigenvectors();
       const double mu_max = theta.cwiseAbs().maxCoeff();
       std::vector<Mode> modes;
-      double radius = 0.0;  // every mode not found has |s − σ| ≥ radius
+      double radius =
+          unconv > 0.0 ? 1.0 / (1.01 * unconv) : 0.0;  // every mode not found has |s − σ| ≥ radius
       bool all_finite_found = false;
       for (Eigen::Index k = 0; k < theta.size(); ++k) {
         const Complex mu = theta(k);
+        if (unconv > 0.0 && std::abs(mu) <= 1.01 * unconv) continue;
         if (std::abs(mu) <= 1e-12 * mu_max) {
           all_finite_found = true;  // infinite eigenvalues reached: every finite one is in
           continue;
@@ -237,7 +255,7 @@ std::optional<std::vector<Mode>> sparseModes(const Pencil& p, BlockSparseMatrix&
           v = u;
         }
         const Complex s = sigma - 1.0 / mu;
-        radius = std::max(radius, std::abs(s - sigma));
+        if (unconv == 0.0) radius = std::max(radius, std::abs(s - sigma));
         if (s.imag() < 0.0) continue;                   // keep one of each conjugate pair
         modes.push_back(makeMode(s, op.full(v) / mu));  // x = T x_d / μ
       }
@@ -255,6 +273,7 @@ std::optional<std::vector<Mode>> sparseModes(const Pencil& p, BlockSparseMatrix&
         selectNearest(modes, target, o.count);
         return modes;
       }
+      nev *= 2;
     }
     reason = "Arnoldi could not separate the " + std::to_string(o.count) + " nearest modes";
     return std::nullopt;

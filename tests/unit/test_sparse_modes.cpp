@@ -1,8 +1,10 @@
 // The sparse modal solver (shift-invert Arnoldi) against the dense reference on the same pencil: eigenvalues
-// to 1e-10 relative, shapes (normalised, compared up to a complex factor) to 1e-8, on the Wright blade of the
-// fan plot at every spin rate, an articulated blade with lag damper and pitch link (damped, non-symmetric),
-// and the four-blade rotor with servo swashplate (repeated eigenvalues); a complex shift for a target
-// frequency; the fallback to dense.
+// to 1e-9 relative (measured ≤ 4.2e-10 on the fan plot: the dense T_dd eigensolution of this badly scaled
+// mixed pencil, shear stiffness 1e20, is itself good to ~1e-10 — Re s of the undamped modes is ~1e-10 |s|),
+// shapes (normalised, compared up to a complex factor) to 1e-8, on the Wright blade of the fan plot at every
+// spin rate, an articulated blade with lag damper and pitch link (damped, non-symmetric), and the four-blade
+// rotor with servo swashplate (repeated eigenvalues); a complex shift for a target frequency; the fallback to
+// dense.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -38,7 +40,7 @@ void requireSameModes(DaeSystem& sys, const Eigen::VectorXd& x, int count, doubl
     const Mode& md = d.modes[k];
     const double scale = std::abs(md.eigenvalue);
     INFO("mode " << k + 1 << ": dense " << md.eigenvalue << ", sparse " << ms.eigenvalue);
-    CHECK(std::abs(ms.eigenvalue - md.eigenvalue) <= 1e-10 * scale);
+    CHECK(std::abs(ms.eigenvalue - md.eigenvalue) <= 1e-9 * scale);
     // Shapes of a repeated eigenvalue are any basis of its eigenspace: compare only isolated ones.
     double gap = INFINITY;
     for (std::size_t j = 0; j < d.modes.size(); ++j)
