@@ -191,6 +191,10 @@ void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r
     y << "case_file: " << yamlString(spec.file) << "\n";
     y << "wall_time_s: " << r.wall_time_s << "\n";
     y << "modal_method: " << yamlString(r.method_note) << "\n";
+    if (!r.warnings.empty()) {  // e.g. the sparse solver's fallback to dense
+      y << "warnings:\n";
+      for (const auto& w : r.warnings) y << "  - " << yamlString(w) << "\n";
+    }
     y << "input:\n";
     writeResolvedCase(y, spec);
     return;
