@@ -167,7 +167,9 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
              ", perturbation: " + yamlDouble(a.floquet.perturbation) + ", tol: " + yamlDouble(a.floquet.tol) +
              ", max_krylov: " + std::to_string(a.floquet.max_krylov) + "}  # modes 0: no Floquet analysis");
   o.line(1, "modes: {count: " + std::to_string(a.modes.count) +
-                ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) + "}");
+                ", omega_sweep_rad_s: " + flowVector(a.modes.omega_sweep_rad_s) +
+                ", solver: " + (a.modes.solver == ModesSpec::Solver::Dense ? "dense" : "sparse") +
+                ", target_hz: " + yamlDouble(a.modes.target_hz) + "}");
   o.line(1, std::string("integrator: ") + integratorName(a.integrator));
   o.line(1, "ida: {rtol: " + yamlDouble(a.ida.rtol) + ", atol: " + yamlDouble(a.ida.atol) +
                 ", max_order: " + std::to_string(a.ida.max_order) +
