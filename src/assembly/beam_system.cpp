@@ -126,7 +126,7 @@ void BeamSystem::buildPattern() {
       for (int r = 0; r < kWeakRows; ++r)
         for (int g = 0; g < p; ++g)
           for (int c = 0; c < kCols; ++c)
-            if (beamWeakUsed(r, c)) jac_.declare(6 * (f + k) + r, 2 + 6 * (f + g) + c);
+            if (beamWeakUsed(r, c, model_.damped)) jac_.declare(6 * (f + k) + r, 2 + 6 * (f + g) + c);
   }
   for (int k = 0; k < np; ++k)
     for (int r = 0; r < kVelocityRows; ++r)
@@ -147,7 +147,7 @@ void BeamSystem::buildPattern() {
       for (int r = 0; r < kWeakRows; ++r)
         for (int g = 0; g < p; ++g)
           for (int c = 0; c < kCols; ++c)
-            if (beamWeakUsed(r, c))
+            if (beamWeakUsed(r, c, model_.damped))
               weak_h_[static_cast<std::size_t>(weak_first_[e] + ((k * kWeakRows + r) * p + g) * kCols + c)] =
                   jac_.handle(6 * (f + k) + r, 2 + 6 * (f + g) + c);
   }
@@ -227,6 +227,10 @@ void BeamSystem::buildLayout() {
     for (int g = 0; g < 6; ++g) {
       cs.segment<3>(pointState(i, g)).setConstant(gs[g]);
       if (g == 0 || g == 1 || g == 4 || g == 5) dm.segment<3>(pointState(i, g)).setOnes();
+      // structural damping: F, M component j is differential where column j of D S is nonzero
+      if ((g == 2 || g == 3) && model_.pt[i].damped)
+        for (int j = 0; j < 3; ++j)
+          if ((model_.pt[i].DS.col(3 * (g - 2) + j).array() != 0.0).any()) dm(pointState(i, g) + j) = 1.0;
       // the momenta of shear-rigid beams behave like index-2 variables: u, θ only in the error test
       if (g == 0 || g == 1) map_.errorControlMask().segment<3>(pointState(i, g)).setOnes();
     }
@@ -274,6 +278,10 @@ BeamElementStates<double> BeamSystem::gather(const Eigen::VectorXd& x, const Eig
   s.dth = xd.segment<3>(o + 3);
   s.dP = xd.segment<3>(o + 12);
   s.dH = xd.segment<3>(o + 15);
+  if (model_.damped) {
+    s.dF = xd.segment<3>(o + 6);
+    s.dM = xd.segment<3>(o + 9);
+  }
   return s;
 }
 
@@ -324,11 +332,11 @@ void BeamSystem::evaluate(double t, const Eigen::VectorXd& x, const Eigen::Vecto
           const double a = B.weight(g) * B.dN(k, g), b = B.weight(g) * el.h * B.N(k, g);
           for (int q = 0; q < kWeakRows; ++q)
             for (int col = 0; col < kCols; ++col) {
-              if (!beamWeakUsed(q, col)) continue;
+              if (!beamWeakUsed(q, col, model_.damped)) continue;
               Mat3<double> blk;
-              if (beamFluxUsed(q, col) && beamSourceUsed(q, col))
+              if (beamFluxUsed(q, col, model_.damped) && beamSourceUsed(q, col))
                 blk = a * J.flux[q][col] + b * J.source[q][col];
-              else if (beamFluxUsed(q, col))
+              else if (beamFluxUsed(q, col, model_.damped))
                 blk = a * J.flux[q][col];
               else
                 blk = b * J.source[q][col];

@@ -156,6 +156,7 @@ private:
   void readRotor(const MapView& top, CaseSpec& c) const;
   void readBlade(const Tree& t, const std::string& path, const Tree* radius_node, double radius,
                  BladeSpec& b) const;
+  void readStructuralDamping(const Tree& t, const std::string& path, StructuralDampingSpec& d) const;
   SectionStation readStation(const Tree& t, const std::string& path, const BeamRange& beam) const;
   void readAero(const MapView& m, RotorSpec& r) const;  // m: the rotor mapping
   void readInflow(const MapView& m, RotorSpec& r) const;

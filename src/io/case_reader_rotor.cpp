@@ -179,9 +179,57 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
   return s;
 }
 
+void Reader::readStructuralDamping(const Tree& t, const std::string& path, StructuralDampingSpec& d) const {
+  const MapView m = map(t, path, {"stiffness_proportional_s", "damping_ratio", "mode", "frequency_hz"});
+  const std::string forms =
+      "exactly one of stiffness_proportional_s (s: a number >= 0 or 6 numbers >= 0), or damping_ratio with "
+      "one of mode, frequency_hz";
+  const Tree* mu = m.get("stiffness_proportional_s");
+  const Tree* zeta = m.get("damping_ratio");
+  const Tree* mode = m.get("mode");
+  const Tree* freq = m.get("frequency_hz");
+  if (mu && (zeta || mode || freq)) {
+    const std::string second = zeta ? "damping_ratio" : mode ? "mode" : "frequency_hz";
+    fail(m.keyPos(second), m.at(second),
+         "two damping forms given: 'stiffness_proportional_s' and '" + second + "'", forms);
+  }
+  if (mu) {
+    const std::string kp = m.at("stiffness_proportional_s");
+    if (mu->kind == Tree::Kind::Seq) {
+      const auto v = numbers(*mu, kp, 6, kNonNegative);
+      d.mu_s = Eigen::Matrix<double, 6, 1>(v.data());
+    } else {
+      d.mu_s.setConstant(
+          number(*mu, kp,
+                 Check{[](double v) { return v >= 0.0; }, "a number >= 0 (s), or a list of 6 numbers >= 0"}));
+    }
+    return;
+  }
+  if (!zeta) fail(t, m.at("damping_ratio"), "missing required key 'damping_ratio'", forms);
+  d.damping_ratio = number(*zeta, m.at("damping_ratio"),
+                           Check{[](double v) { return v >= 0.0 && v < 1.0; }, "a number in [0, 1)"});
+  if (mode && freq)
+    fail(m.keyPos("frequency_hz"), m.at("frequency_hz"), "give either mode or frequency_hz, not both",
+         "exactly one of mode (an integer >= 1), frequency_hz (a number > 0) with damping_ratio");
+  if (mode) {
+    d.target = StructuralDampingSpec::Target::Mode;
+    d.mode = static_cast<int>(integer(
+        *mode, m.at("mode"), ICheck{[](long long v) { return v >= 1 && v <= 100000; }, "an integer >= 1"}));
+    d.resolved = false;  // μ from the damped modes about the steady state (simulation/rotor_analysis.hpp)
+  } else if (freq) {
+    d.target = StructuralDampingSpec::Target::Frequency;
+    d.frequency_hz = number(*freq, m.at("frequency_hz"), kPositive);
+    d.mu_s.setConstant(2.0 * d.damping_ratio / (2.0 * std::numbers::pi * d.frequency_hz));  // μ = 2ζ/ω
+  } else {
+    fail(t, m.at("mode"), "missing the target of damping_ratio",
+         "one of mode (an integer >= 1), frequency_hz (a number > 0) with damping_ratio");
+  }
+}
+
 void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radius_node, double radius,
                        BladeSpec& b) const {
-  const MapView m = map(t, path, {"root_radius_m", "length_m", "elements", "order", "twist", "sections"});
+  const MapView m = map(
+      t, path, {"root_radius_m", "length_m", "elements", "order", "twist", "sections", "structural_damping"});
   b.root_radius_m = numberOr(m, "root_radius_m", 0.0, kNonNegative);
   const Tree* length_node = m.get("length_m");
   if (length_node) b.length_m = number(*length_node, m.at("length_m"), kPositive);
@@ -239,6 +287,9 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
       b.twist.push_back(ts);
     }
   }
+
+  if (const Tree* sd = m.get("structural_damping"))
+    readStructuralDamping(*sd, m.at("structural_damping"), b.structural_damping);
 
   const std::string sp = m.at("sections");
   const Tree& sec_node = m.need("sections", "sections: a list of stations {r_m, stiffness form, mass form}");

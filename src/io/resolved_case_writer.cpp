@@ -258,6 +258,20 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
   o.line(2, "tip_radius_m: " + yamlDouble(b.root_radius_m + b.length_m));
   o.line(2, "elements: " + std::to_string(bladeDiscretization(b).elements));
   o.line(2, "order: " + std::to_string(bladeDiscretization(b).order));
+  {
+    const StructuralDampingSpec& d = b.structural_damping;
+    const char* target = d.target == StructuralDampingSpec::Target::Mode        ? "mode"
+                         : d.target == StructuralDampingSpec::Target::Frequency ? "frequency_hz"
+                                                                                : "none";
+    o.line(2,
+           "structural_damping:  # mu per [axial, shear2, shear3, torsion, bend2, bend3] (s); the modal "
+           "target it came from");
+    o.line(3, "stiffness_proportional_s: " + flow(d.mu_s));
+    o.line(3, std::string("target: ") + target);
+    o.line(3, "damping_ratio: " + yamlDouble(d.damping_ratio));
+    o.line(3, "mode: " + std::to_string(d.mode));
+    o.line(3, "frequency_hz: " + yamlDouble(d.frequency_hz));
+  }
   if (b.twist.empty()) {
     o.line(2, "twist: []");
   } else {

@@ -45,7 +45,9 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, bool show_pr
   if (show_progress) std::fprintf(stderr, "\n");
   RunSummary sum;
   try {
-    folder.finish(spec, res);
+    CaseSpec resolved = spec;  // with the structural damping μ a modal target resolved to
+    resolved.rotor.blade.structural_damping = analysis.model().rotor.blade.structural_damping;
+    folder.finish(resolved, res);
   } catch (const std::exception& e) {
     if (res.ok) {
       res.ok = false;

@@ -215,7 +215,7 @@ struct ModalRun {
 
 /// Modes about the steady state of one blade at spin rate omega: with a fixed hub and a prescribed
 /// swashplate the blades decouple, so blade 1 carries every mode.
-ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double omega) {
+ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double omega, int max_modes) {
   ModalRun mr;
   RotorModel one = model;
   one.rotor.blades = 1;
@@ -236,10 +236,20 @@ ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double
     mr.reason = "steady solve at omega = " + std::to_string(omega) + " rad/s failed: " + st.reason;
     return mr;
   }
-  mr.modes = modalAnalysis(sys, *lin, 0.0, mr.x, s.analysis.modes.count);
+  mr.modes = modalAnalysis(sys, *lin, 0.0, mr.x, max_modes);
   for (const auto& m : mr.modes) mr.kinds.push_back(beamModeKind(sys, mr.x, m.shape));
   mr.ok = true;
   return mr;
+}
+
+/// The oscillatory mode of `mr` whose natural frequency |s| is nearest `abs_s` (null if none).
+const Mode* nearestOscillatory(const ModalRun& mr, double abs_s) {
+  const Mode* best = nullptr;
+  for (const Mode& m : mr.modes)
+    if (m.eigenvalue.imag() > 0.0 &&
+        (!best || std::abs(std::abs(m.eigenvalue) - abs_s) < std::abs(std::abs(best->eigenvalue) - abs_s)))
+      best = &m;
+  return best;
 }
 
 /// modes, mode_shapes and fan_plot (CASE_FORMAT.md: mode, frequency_hz, frequency_per_rev, damping_ratio,
@@ -259,7 +269,7 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
           "modes: a servo swashplate couples the blades; the modes analysis takes blade 1 "
           "alone (prescribed swashplate) and does not support servos yet");
     const double omega = model.rotor.omega_rad_s;
-    const ModalRun nominal = modalAtOmega(model, s, omega);
+    const ModalRun nominal = modalAtOmega(model, s, omega, s.analysis.modes.count);
     if (!nominal.ok) {
       fail(res, nominal.reason);
       res.wall_time_s = since(t_start);
@@ -314,7 +324,7 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
       }
     }
     for (double om : s.analysis.modes.omega_sweep_rad_s) {
-      const ModalRun mr = modalAtOmega(model, s, om);
+      const ModalRun mr = modalAtOmega(model, s, om, s.analysis.modes.count);
       if (!mr.ok) {
         fail(res, mr.reason);
         break;
@@ -331,16 +341,92 @@ AnalysisResult modalAnalysisOf(const RotorModel& model, const AnalysisSettings& 
 
 }  // namespace
 
+DampingTargetResolution resolveStructuralDamping(RotorModel& model, const AnalysisSettings& s) {
+  StructuralDampingSpec& d = model.rotor.blade.structural_damping;
+  DampingTargetResolution res;
+  if (d.target != StructuralDampingSpec::Target::Mode || d.resolved) {
+    res.mu_s = d.mu_s(0);
+    return res;
+  }
+  const double omega = model.rotor.omega_rad_s;
+  const std::string what = "rotor.blade.structural_damping (damping_ratio " +
+                           std::to_string(d.damping_ratio) + " on mode " + std::to_string(d.mode) + "): ";
+  // ζ_n(μ): the damped modes of blade 1 at μ, the mode followed by its natural frequency
+  double abs_s = 0.0;
+  auto zetaAt = [&](double mu) {
+    RotorModel m = model;
+    m.rotor.blade.structural_damping.mu_s.setConstant(mu);
+    const ModalRun mr = modalAtOmega(m, s, omega, 0);
+    if (!mr.ok) throw std::runtime_error(what + mr.reason);
+    const Mode* mode = nullptr;
+    if (abs_s == 0.0) {  // undamped: mode n as the modes analysis counts it
+      if (static_cast<int>(mr.modes.size()) < d.mode)
+        throw std::runtime_error(what + "the blade has only " + std::to_string(mr.modes.size()) + " modes");
+      mode = &mr.modes[static_cast<std::size_t>(d.mode - 1)];
+      if (!(mode->eigenvalue.imag() > 0.0))
+        throw std::runtime_error(what + "mode " + std::to_string(d.mode) + " is not oscillatory");
+    } else {
+      mode = nearestOscillatory(mr, abs_s);
+      if (!mode) throw std::runtime_error(what + "no oscillatory mode at mu = " + std::to_string(mu) + " s");
+    }
+    abs_s = std::abs(mode->eigenvalue);
+    return mode->damping_ratio;
+  };
+  const double target = d.damping_ratio;
+  zetaAt(0.0);
+  res.natural_frequency_hz = abs_s / (2.0 * M_PI);
+  double mu = 0.0, zeta = 0.0;
+  if (target > 0.0) {
+    // secant on ζ_n(μ) − ζ from (0, 0) and μ = 2ζ/ω_n (exact for a non-rotating uniform beam)
+    double mu0 = 0.0, z0 = 0.0;
+    mu = 2.0 * target / abs_s;
+    zeta = zetaAt(mu);
+    res.iterations = 1;
+    while (std::abs(zeta - target) > 1e-6 * target) {
+      if (res.iterations >= 30 || zeta == z0)
+        throw std::runtime_error(what + "the secant iteration on mu did not converge (zeta = " +
+                                 std::to_string(zeta) + " at mu = " + std::to_string(mu) + " s)");
+      const double next = mu + (target - zeta) * (mu - mu0) / (zeta - z0);
+      mu0 = mu;
+      z0 = zeta;
+      mu = next > 0.0 ? next : 0.5 * mu0;
+      zeta = zetaAt(mu);
+      ++res.iterations;
+    }
+  }
+  d.mu_s.setConstant(mu);
+  d.resolved = true;
+  res.mu_s = mu;
+  res.damping_ratio = zeta;
+  return res;
+}
+
 RotorAnalysis::RotorAnalysis(RotorModel model, AnalysisSettings settings)
     : model_(std::move(model)), settings_(std::move(settings)) {}
 
-AnalysisResult RotorAnalysis::steady() { return staticOrTransient(model_, settings_, false, 0.0, {}); }
+std::optional<AnalysisResult> RotorAnalysis::resolveDamping() {
+  try {
+    resolveStructuralDamping(model_, settings_);
+  } catch (const std::exception& e) {
+    AnalysisResult r;
+    r.analysis = typeName(settings_.analysis.type);
+    fail(r, e.what());
+    return r;
+  }
+  return std::nullopt;
+}
+
+AnalysisResult RotorAnalysis::steady() {
+  if (auto f = resolveDamping()) return *f;
+  return staticOrTransient(model_, settings_, false, 0.0, {});
+}
 
 AnalysisResult RotorAnalysis::march(const AnalysisObserver& observe) {
   return march(settings_.analysis.t_end_s, observe);
 }
 
 AnalysisResult RotorAnalysis::march(double t_end_s, const AnalysisObserver& observe) {
+  if (auto f = resolveDamping()) return *f;
   return staticOrTransient(model_, settings_, true, t_end_s, observe);
 }
 
@@ -351,14 +437,19 @@ AnalysisResult RotorAnalysis::marchRevolutions(double revolutions, const Analysi
 }
 
 AnalysisResult RotorAnalysis::periodic(const AnalysisObserver& observe) {
+  if (auto f = resolveDamping()) return *f;
   return periodicAnalysis(model_, settings_, false, observe);
 }
 
 AnalysisResult RotorAnalysis::trim(const AnalysisObserver& observe) {
+  if (auto f = resolveDamping()) return *f;
   return periodicAnalysis(model_, settings_, true, observe);
 }
 
-AnalysisResult RotorAnalysis::modes() { return modalAnalysisOf(model_, settings_); }
+AnalysisResult RotorAnalysis::modes() {
+  if (auto f = resolveDamping()) return *f;
+  return modalAnalysisOf(model_, settings_);
+}
 
 AnalysisResult RotorAnalysis::run(const AnalysisObserver& observe) {
   AnalysisResult r;

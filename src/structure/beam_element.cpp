@@ -20,11 +20,17 @@ void beamPointJacobian(const BeamPointProps& p, const Mat3<double>& Rbar, const 
   const V3 e1 = V3::UnitX();
   const V3 om(0.0, 0.0, omega);
   const V3 w = Hm * s.dth + om;
+  // the total resultant (F, M)_t = (F, M) + DS (Ḟ, Ṁ) (damped points; else F, M)
+  V3 Ft = s.F, Mt = s.M;
+  if (p.damped) {
+    Ft += p.DS.topLeftCorner<3, 3>() * s.dF + p.DS.topRightCorner<3, 3>() * s.dM;
+    Mt += p.DS.bottomLeftCorner<3, 3>() * s.dF + p.DS.bottomRightCorner<3, 3>() * s.dM;
+  }
   const M3 wt = skew(w);
   const M3 dw_dth = rd::dH_times(s.th, s.dth);  // ∂w/∂θ; ∂w/∂θ̇ = H
-  const V3 CF = Ca * s.F, CM = Ca * s.M, CP = Ca * s.P, CH = Ca * s.H;
+  const V3 CF = Ca * Ft, CM = Ca * Mt, CP = Ca * s.P, CH = Ca * s.H;
   const V3 g = e1 + gam;
-  const V3 momF = Ca * g.cross(s.F);
+  const V3 momF = Ca * g.cross(Ft);
   const V3 CVP = Ca * Vb.cross(s.P);
   const M3 I = M3::Identity();
 
@@ -39,6 +45,20 @@ void beamPointJacobian(const BeamPointProps& p, const Mat3<double>& Rbar, const 
   fx[kForce][kF] = Ca;
   fx[kMoment][kTh] = rotd(CM);
   fx[kMoment][kM] = Ca;
+  fx[kForce][kM].setZero();
+  fx[kMoment][kF].setZero();
+  // damped: ∂(C F_t)/∂(F, M) = C (Δ + c DS11, c DS12), ∂(C M_t)/∂(F, M) = C (c DS21, Δ + c DS22)
+  M3 cD11 = M3::Zero(), cD12 = M3::Zero(), cD21 = M3::Zero(), cD22 = M3::Zero();
+  if (p.damped) {
+    cD11 = c * p.DS.topLeftCorner<3, 3>();
+    cD12 = c * p.DS.topRightCorner<3, 3>();
+    cD21 = c * p.DS.bottomLeftCorner<3, 3>();
+    cD22 = c * p.DS.bottomRightCorner<3, 3>();
+    fx[kForce][kF] = Ca * (I + cD11);
+    fx[kForce][kM] = Ca * cD12;
+    fx[kMoment][kF] = Ca * cD21;
+    fx[kMoment][kM] = Ca * (I + cD22);
+  }
   fx[kPosition][kU] = I;
   fx[kRotation][kTh] = I;
   // Force source: w × CP + C Ṗ
@@ -47,8 +67,13 @@ void beamPointJacobian(const BeamPointProps& p, const Mat3<double>& Rbar, const 
   // Moment source: −C (g × F) + w × CH + C Ḣ + C (V × P)
   sr[kMoment][kTh] =
       -rotd(momF) + wt * rotd(CH) - skew(CH) * dw_dth + rotd(Ca * s.dH) + rotd(CVP) + c * (-skew(CH) * Hm);
-  sr[kMoment][kF] = -Ca * (-skew(s.F) * S11 + skew(g));
-  sr[kMoment][kM] = -Ca * (-skew(s.F) * S12);
+  if (!p.damped) {
+    sr[kMoment][kF] = -Ca * (-skew(s.F) * S11 + skew(g));
+    sr[kMoment][kM] = -Ca * (-skew(s.F) * S12);
+  } else {  // −C (g × F_t): ∂/∂F = −C (−F_t~ S11 + g~ (Δ + c DS11)), ∂/∂M = −C (−F_t~ S12 + g~ c DS12)
+    sr[kMoment][kF] = -Ca * (-skew(Ft) * S11 + skew(g) * (I + cD11));
+    sr[kMoment][kM] = -Ca * (-skew(Ft) * S12 + skew(g) * cD12);
+  }
   sr[kMoment][kP] = Ca * (-skew(s.P) * MVP + skew(Vb));
   sr[kMoment][kH] = wt * Ca + c * Ca + Ca * (-skew(s.P) * MVH);
   // Position source: C (e1 + γ) − C^{ab} e1

@@ -57,6 +57,13 @@ void sectionAt(const BladeSpec& blade, double r, Matrix6d& S, Matrix6d& M) {
   }
 }
 
+Matrix6d dampingMap(const Eigen::Matrix<double, 6, 1>& mu, const Matrix6d& S) {
+  if ((mu.array() == mu(0)).all()) return mu(0) * Matrix6d::Identity();  // D S = μ K S = μ I
+  const Eigen::Matrix<double, 6, 1> r = mu.cwiseSqrt();
+  const Matrix6d rS = r.asDiagonal() * S;
+  return r.asDiagonal() * Matrix6d(S.partialPivLu().solve(rS));  // diag(√μ) K diag(√μ) S
+}
+
 Eigen::Matrix3d preconeRotation(double precone_rad) {
   return Eigen::AngleAxisd(precone_rad, -Eigen::Vector3d::UnitY()).toRotationMatrix();
 }
@@ -103,6 +110,10 @@ BeamModel buildBeamModel(const BladeSpec& blade, double precone_rad) {
       const Matrix6d K = q.S.inverse();
       m.max_bending_stiffness = std::max({m.max_bending_stiffness, K(3, 3), K(4, 4), K(5, 5)});
       m.max_mass_per_length = std::max(m.max_mass_per_length, q.Mass(0, 0));
+      if (blade.structural_damping.damped()) {
+        q.damped = m.damped = true;
+        q.DS = dampingMap(blade.structural_damping.mu_s, q.S);
+      }
       m.pt.push_back(q);
     }
   }

@@ -80,6 +80,9 @@ TEST_CASE("No allocation in residual/Jacobian assembly, Newton iterations and BD
   BladeSpec blade = uniformBlade(1.0, 10, seedSection(0.0));
   blade.order = GENERATE(1, 4);  // the seed's element and a higher order
   if (blade.order > 1) blade.elements = 3;
+  const bool damped = GENERATE(false, true);  // structural damping: F, M differential, F–M flux blocks
+  if (damped) blade.structural_damping.mu_s << 1e-4, 0.0, 0.0, 2e-4, 3e-4, 1e-4;
+  INFO("order " << blade.order << (damped ? ", damped" : ""));
   BeamSystem sys(buildBeamModel(blade), 10.0, TimeFunction{}, {p, mid}, {d});
   auto lin = makeKluSolver();
   NewtonSolver newton(sys, *lin, NewtonOptions{});
@@ -127,7 +130,9 @@ TEST_CASE("No allocation in SDIRK and generalized-alpha steps", "[unit]") {
   PointLoad p = tipLoad({0, 0, 50}, {0, 0, 0});
   p.time_function.type = TimeFunction::Type::Sine;
   p.time_function.omega_rad_s = 20;
-  BeamSystem sys(buildBeamModel(uniformBlade(1.0, 10, seedSection(0.0))), 10.0, TimeFunction{}, {p}, {});
+  BladeSpec blade = uniformBlade(1.0, 10, seedSection(0.0));
+  if (GENERATE(false, true)) blade.structural_damping.mu_s.setConstant(1e-4);  // and structurally damped
+  BeamSystem sys(buildBeamModel(blade), 10.0, TimeFunction{}, {p}, {});
   auto lin = makeKluSolver();
   NewtonSolver newton(sys, *lin, NewtonOptions{});
   Eigen::VectorXd x = sys.undeformedState(0.0);

@@ -338,6 +338,15 @@ void checkEcho(const CaseSpec& c) {
   e.num("rotor.blade.tip_radius_m", b.root_radius_m + b.length_m);
   e.integer("rotor.blade.elements", bladeDiscretization(b).elements);
   e.integer("rotor.blade.order", bladeDiscretization(b).order);
+  const StructuralDampingSpec& sd = b.structural_damping;
+  e.vec("rotor.blade.structural_damping.stiffness_proportional_s", sd.mu_s);
+  e.text("rotor.blade.structural_damping.target", sd.target == StructuralDampingSpec::Target::Mode ? "mode"
+                                                  : sd.target == StructuralDampingSpec::Target::Frequency
+                                                      ? "frequency_hz"
+                                                      : "none");
+  e.num("rotor.blade.structural_damping.damping_ratio", sd.damping_ratio);
+  e.integer("rotor.blade.structural_damping.mode", sd.mode);
+  e.num("rotor.blade.structural_damping.frequency_hz", sd.frequency_hz);
   e.size("rotor.blade.twist", b.twist.size());
   for (std::size_t i = 0; i < b.twist.size(); ++i) {
     e.num(at("rotor.blade.twist", i) + ".r_m", b.twist[i].r_m);
@@ -508,6 +517,11 @@ TEST_CASE("resolved case writer: every branch, distinct values", "[unit]") {
   ae.pitch_rate_terms = false;
   r.inflow = {InflowSpec::Model::Drees, 5, 7};
   r.blade.twist = {{v(), v()}, {1.1, -v()}};
+  r.blade.structural_damping.mu_s << v(), v(), v(), v(), v(), v();
+  r.blade.structural_damping.target = StructuralDampingSpec::Target::Mode;
+  r.blade.structural_damping.damping_ratio = v();
+  r.blade.structural_damping.mode = 3;
+  r.blade.structural_damping.frequency_hz = v();
   PointLoad pl;
   pl.at = PointLoad::At::Station;
   pl.r_m = v();

@@ -12,6 +12,22 @@ namespace rotorsim {
 inline constexpr int kDefaultBladeElements = 3;
 inline constexpr int kDefaultElementOrder = 4;
 
+/// Structural damping of the beam: Kelvin–Voigt, stiffness proportional (docs/theory.md, "Structural
+/// damping"). The equilibrium rows take the total resultant (F, M) + D S (Ḟ, Ṁ), D = diag(√μ) K diag(√μ).
+struct StructuralDampingSpec {
+  /// μ (s) per strain component [axial, shear2, shear3, torsion, bend2, bend3]; all 0: no damping.
+  Eigen::Matrix<double, 6, 1> mu_s = Eigen::Matrix<double, 6, 1>::Zero();
+  /// The modal target μ came from (case key damping_ratio with mode or frequency_hz), for the echo; with
+  /// Target::Mode, μ is resolved from the damped modes about the steady state before an analysis runs.
+  enum class Target { None, Mode, Frequency };
+  Target target = Target::None;
+  double damping_ratio = 0.0;
+  int mode = 0;
+  double frequency_hz = 0.0;
+  bool resolved = true;  // false: Target::Mode still to be resolved (mu_s not yet set)
+  bool damped() const { return (mu_s.array() != 0.0).any(); }
+};
+
 struct BladeSpec {
   double root_radius_m = 0.0;  // where the beam starts (distance from the rotation axis)
   double length_m = 1.0;       // beam length, root attachment to tip
@@ -23,6 +39,7 @@ struct BladeSpec {
   int order = 0;
   std::vector<SectionStation> sections;  // sorted by r_m; linear interpolation, held at the ends
   std::vector<TwistStation> twist;       // sorted by r_m; empty = no pretwist
+  StructuralDampingSpec structural_damping;
 };
 
 /// The discretization a blade resolves to (the rules above).

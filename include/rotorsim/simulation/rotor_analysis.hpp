@@ -10,6 +10,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
+#include <optional>
 
 #include "rotorsim/simulation/analysis_result.hpp"
 #include "rotorsim/simulation/rotor_model.hpp"
@@ -35,6 +36,18 @@ struct AnalysisProgress {
 /// Return false to stop (the result then says why: stopped by the observer).
 using AnalysisObserver = std::function<bool(const AnalysisProgress&)>;
 
+/// The scalar μ of a structural damping target given by mode (rotor.blade.structural_damping with
+/// Target::Mode, docs/theory.md "Structural damping"): the damped modes of blade 1 about the steady state at
+/// the model's Ω (the modes analysis) give ζ_n = damping_ratio for mode n (lowest first, counted as in the
+/// undamped modes). Secant on ζ_n(μ) from μ = 2ζ/ω_n to 1e-6 relative; the mode is followed by its natural
+/// frequency |s|. Sets mu_s (all six) and resolved; a no-op for any other form. Throws std::runtime_error
+/// if the steady solve or the iteration fails.
+struct DampingTargetResolution {
+  double mu_s = 0.0, damping_ratio = 0.0, natural_frequency_hz = 0.0;
+  int iterations = 0;
+};
+DampingTargetResolution resolveStructuralDamping(RotorModel& model, const AnalysisSettings& settings);
+
 class RotorAnalysis {
 public:
   RotorAnalysis(RotorModel model, AnalysisSettings settings);
@@ -54,6 +67,8 @@ public:
   AnalysisSettings& settings() { return settings_; }
 
 private:
+  /// Resolves a modal damping target (resolveStructuralDamping) once; a failed result if that fails.
+  std::optional<AnalysisResult> resolveDamping();
   RotorModel model_;
   AnalysisSettings settings_;
 };

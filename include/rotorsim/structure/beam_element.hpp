@@ -9,6 +9,9 @@
 //             position  C^{aB}(e1+γ) − C^{ab}e1                       (u' = source)
 //             rotation  H⁻ᵀ(θ) R̄ C^{ab} κ                             (θ' = source)
 //   velocity rows:  f_P = C^{aB}V − ω×(r0 + u) − u̇,   f_H = H⁻¹(θ)(C^{aB}Ω − ω) − θ̇
+// Structural damping (docs/theory.md, "Structural damping"): at a damped point the force and moment fluxes
+// and the moment source take the total resultant (F, M)_t = (F, M) + DS (Ḟ, Ṁ) in place of F, M; the strains
+// [γ; κ] = S [F; M] stay elastic.
 // An element's weak-form row for test function N_k (structure/beam_element_basis.hpp) is
 //   Σ_g w_g [dN_k/dξ(ξ_g) flux_g + h N_k(ξ_g) source_g]   (the strong forms (CF)' = source etc., integrated
 //   by
@@ -25,8 +28,9 @@ namespace rotorsim {
 
 template <class T>
 struct BeamElementStates {
-  Vec3<T> u, th, F, M, P, H;  // states at the point
-  Vec3<T> du, dth, dP, dH;    // their time derivatives (F, M are algebraic)
+  Vec3<T> u, th, F, M, P, H;                           // states at the point
+  Vec3<T> du, dth, dP, dH;                             // their time derivatives
+  Vec3<T> dF = Vec3<T>::Zero(), dM = Vec3<T>::Zero();  // used only at damped points (else F, M algebraic)
 };
 
 /// The weak-form rows: force, moment, position (compatibility u'), rotation (compatibility θ').
@@ -42,11 +46,12 @@ struct BeamPointOutputs {
   Vec3<T> fP, fH;
 };
 
-/// Which flux / source / velocity blocks are structurally nonzero.
-constexpr bool beamFluxUsed(int row, int col) {
+/// Which flux / source / velocity blocks are structurally nonzero (`damped`: with structural damping, whose
+/// D S couples F and M in the fluxes).
+constexpr bool beamFluxUsed(int row, int col, bool damped = false) {
   switch (row) {
-    case kForce: return col == kTh || col == kF;
-    case kMoment: return col == kTh || col == kM;
+    case kForce: return col == kTh || col == kF || (damped && col == kM);
+    case kMoment: return col == kTh || col == kM || (damped && col == kF);
     case kPosition: return col == kU;
     default: return col == kTh;
   }
@@ -58,13 +63,16 @@ constexpr bool beamSourceUsed(int row, int col) {
     default: return col == kTh || col == kF || col == kM;  // position, rotation
   }
 }
-constexpr bool beamWeakUsed(int row, int col) { return beamFluxUsed(row, col) || beamSourceUsed(row, col); }
+constexpr bool beamWeakUsed(int row, int col, bool damped = false) {
+  return beamFluxUsed(row, col, damped) || beamSourceUsed(row, col);
+}
 constexpr bool beamVelocityUsed(int row, int col) {
   return row == kFP ? (col == kU || col == kTh || col == kP || col == kH)
                     : (col == kTh || col == kP || col == kH);
 }
 
-/// ∂out/∂x + c ∂out/∂ẋ of every part of BeamPointOutputs (unused blocks are left as they are).
+/// ∂out/∂x + c ∂out/∂ẋ of every part of BeamPointOutputs (unused blocks are left as they are; the damped
+/// flux blocks, force–M and moment–F, are set (zero at an undamped point)).
 struct BeamPointJacobian {
   std::array<std::array<Mat3<double>, kCols>, kWeakRows> flux, source;
   std::array<std::array<Mat3<double>, kCols>, kVelocityRows> velocity;
@@ -87,13 +95,22 @@ BeamPointOutputs<T> beamPointResidual(const BeamPointProps& p, const Mat3<double
   const V3 e1(T(1), T(0), T(0));
   const V3 om(T(0), T(0), T(omega));
   const V3 w = rodrigues::H<T>(s.th) * s.dth + om;  // absolute angular velocity of B, frame a
+  // the total resultant: (F, M)_t = (F, M) + DS (Ḟ, Ṁ) at a damped point, else (F, M)
+  V3 Ft = s.F, Mt = s.M;
+  if (p.damped) {
+    Eigen::Matrix<T, 6, 1> dFM;
+    dFM << s.dF, s.dM;
+    const Eigen::Matrix<T, 6, 1> vis = p.DS.cast<T>() * dFM;
+    Ft += vis.template head<3>();
+    Mt += vis.template tail<3>();
+  }
   BeamPointOutputs<T> o;
-  o.flux[kForce] = Ca * s.F;
-  o.flux[kMoment] = Ca * s.M;
+  o.flux[kForce] = Ca * Ft;
+  o.flux[kMoment] = Ca * Mt;
   o.flux[kPosition] = s.u;
   o.flux[kRotation] = s.th;
   o.source[kForce] = w.cross(Ca * s.P) + Ca * s.dP;
-  o.source[kMoment] = -(Ca * (e1 + gam).cross(s.F)) + w.cross(Ca * s.H) + Ca * s.dH + Ca * Vb.cross(s.P);
+  o.source[kMoment] = -(Ca * (e1 + gam).cross(Ft)) + w.cross(Ca * s.H) + Ca * s.dH + Ca * Vb.cross(s.P);
   o.source[kPosition] = Ca * (e1 + gam) - p.Cab.cast<T>() * e1;
   const Mat3<double> RC = Rbar * p.Cab;
   o.source[kRotation] = rodrigues::HinvT<T>(s.th) * (RC.cast<T>() * kap);

@@ -26,6 +26,10 @@ struct BeamPointProps {
   Matrix6d S;           // compliance: [γ; κ] = S [F; M]
   Matrix6d Mass;        // [P; H] = Mass [V; Ω]
   Matrix6d Minv;        // [V; Ω] = Minv [P; H]
+  // Structural damping: the equilibrium rows take (F, M)_total = (F, M) + DS (Ḟ, Ṁ), DS = D S,
+  // D = diag(√μ) K diag(√μ) (μ I for a scalar μ). Only where `damped`.
+  bool damped = false;
+  Matrix6d DS = Matrix6d::Zero();
 };
 
 /// An element: its span, order and where its points and test functions start.
@@ -53,6 +57,7 @@ struct BeamModel {
   double max_mass_per_length = 0.0;
   std::vector<TwistStation> twist;  // the pretwist table (frames at any station)
   int max_order = 1;
+  bool damped = false;  // structural damping at any point (F, M are then differential unknowns there)
 
   int points() const { return static_cast<int>(pt.size()); }
   /// Test functions (weak-form nodes): element ends and interior ones, points() + 1.
@@ -71,6 +76,9 @@ inline double twistAt(const BladeSpec& blade, double r) { return twistAt(blade.t
 Eigen::Matrix3d twistFrame(double beta);
 /// Section properties at radial station r: compliance and mass interpolated linearly between stations.
 void sectionAt(const BladeSpec& blade, double r, Matrix6d& S, Matrix6d& M);
+/// The damping map DS = diag(√μ) K diag(√μ) S of a section with compliance S (K = S⁻¹): μ I when all μ
+/// are equal, else diag(√μ) S⁻¹ (diag(√μ) S) by LU.
+Matrix6d dampingMap(const Eigen::Matrix<double, 6, 1>& mu, const Matrix6d& S);
 
 /// Precone β_p rotates the undeformed blade about −a2 (tip up) at the hub centre.
 BeamModel buildBeamModel(const BladeSpec& blade, double precone_rad = 0.0);
