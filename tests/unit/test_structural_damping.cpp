@@ -8,11 +8,15 @@
 // AutoDiff needs Eigen's core first
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <unsupported/Eigen/AutoDiff>
 #include "fd_jacobian.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_reader.hpp"
+#include "rotorsim/io/run_case.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "support/test_blades.hpp"
 
@@ -292,4 +296,35 @@ TEST_CASE("case reader: rotor.blade.structural_damping", "[unit]") {
                "exactly one of");
     checkError(errorOf("      damping_ratio: 0.02\n"), 14, k + ".mode", "missing the target", "one of mode");
   }
+}
+
+TEST_CASE("A modal damping target resolves before the run; run.yaml echoes the mu found", "[unit]") {
+  const CaseSpec c = withDamping("      damping_ratio: 0.02\n      mode: 1\n");
+  const std::string out = std::string(ROTORSIM_TEST_OUTPUT_DIR) + "/structural_damping_modes";
+  std::filesystem::remove_all(out);
+  const RunSummary sum = runCase(c, out);
+  REQUIRE(sum.ok);
+  std::ifstream y(out + "/run.yaml");
+  std::stringstream ss;
+  ss << y.rdbuf();
+  const std::string text = ss.str();
+  CHECK_THAT(text, Contains("target: mode"));
+  const std::size_t at = text.find("stiffness_proportional_s: [");
+  REQUIRE(at != std::string::npos);
+  const double mu = std::stod(text.substr(at + std::string("stiffness_proportional_s: [").size()));
+  CHECK(mu > 0.0);
+  // modes.csv: mode 1 has the damping ratio asked for (to the secant's 1e-6 and the file's 12 digits)
+  std::ifstream m(out + "/modes.csv");
+  std::string header, row;
+  std::getline(m, header);
+  while (!header.empty() && header[0] == '#') std::getline(m, header);
+  std::getline(m, row);
+  INFO(header << "\n" << row);
+  std::vector<std::string> h, v;
+  std::stringstream hs(header), rs(row);
+  for (std::string f; std::getline(hs, f, ',');) h.push_back(f);
+  for (std::string f; std::getline(rs, f, ',');) v.push_back(f);
+  const auto col = std::find(h.begin(), h.end(), "damping_ratio") - h.begin();
+  REQUIRE(col < static_cast<long>(v.size()));
+  CHECK(std::abs(std::stod(v[static_cast<std::size_t>(col)]) - 0.02) <= 1e-6 * 0.02);
 }
