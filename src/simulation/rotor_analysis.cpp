@@ -56,6 +56,14 @@ void RotorModel::resolve() {
     if (i > 0 && !(r > b.sections[i - 1].r_m))
       bad("rotor.blade.sections[" + std::to_string(i) + "].r_m", "stations in increasing r_m");
   }
+  const StructuralDampingSpec& sd = b.structural_damping;
+  if (!(sd.mu_s.array() >= 0.0).all())
+    bad("rotor.blade.structural_damping.stiffness_proportional_s", "each >= 0 s");
+  if (sd.target != StructuralDampingSpec::Target::None &&
+      !(sd.damping_ratio >= 0.0 && sd.damping_ratio < 1.0))
+    bad("rotor.blade.structural_damping.damping_ratio", "a number in [0, 1)");
+  if (sd.target == StructuralDampingSpec::Target::Mode && sd.mode < 1)
+    bad("rotor.blade.structural_damping.mode", "an integer >= 1");
   if (rotor.root == RotorSpec::Root::Articulated && rotor.hinges.empty())
     bad("rotor.hinges", "at least one hinge for an articulated root");
   if (rotor.aero.enabled && rotor.aero.chord_m.empty()) bad("rotor.aero.chord_m", "a chord > 0 m");
@@ -242,11 +250,12 @@ ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double
   return mr;
 }
 
-/// The oscillatory mode of `mr` whose natural frequency |s| is nearest `abs_s` (null if none).
+/// The oscillatory mode of `mr` whose natural frequency |s| is nearest `abs_s` (null if none). ζ ≥ 0.99 is
+/// not oscillatory: the damped beam's real roots at s = −1/μ come back with round-off imaginary parts.
 const Mode* nearestOscillatory(const ModalRun& mr, double abs_s) {
   const Mode* best = nullptr;
   for (const Mode& m : mr.modes)
-    if (m.eigenvalue.imag() > 0.0 &&
+    if (m.eigenvalue.imag() > 0.0 && m.damping_ratio < 0.99 &&
         (!best || std::abs(std::abs(m.eigenvalue) - abs_s) < std::abs(std::abs(best->eigenvalue) - abs_s)))
       best = &m;
   return best;

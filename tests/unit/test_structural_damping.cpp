@@ -328,3 +328,19 @@ TEST_CASE("A modal damping target resolves before the run; run.yaml echoes the m
   REQUIRE(col < static_cast<long>(v.size()));
   CHECK(std::abs(std::stod(v[static_cast<std::size_t>(col)]) - 0.02) <= 1e-6 * 0.02);
 }
+
+TEST_CASE("RotorModel::resolve checks the structural damping of a model built in code", "[unit]") {
+  RotorModel m;
+  m.rotor.blade = uniformBlade(1.0, 3, seedSection(0.0));
+  m.rotor.blade.structural_damping.mu_s(3) = -1e-4;
+  CHECK_THROWS_WITH(m.resolve(), Contains("rotor.blade.structural_damping.stiffness_proportional_s"));
+  m.rotor.blade.structural_damping = StructuralDampingSpec{};
+  m.rotor.blade.structural_damping.target = StructuralDampingSpec::Target::Mode;
+  m.rotor.blade.structural_damping.damping_ratio = 0.02;
+  CHECK_THROWS_WITH(m.resolve(), Contains("rotor.blade.structural_damping.mode"));
+  m.rotor.blade.structural_damping.mode = 1;
+  m.rotor.blade.structural_damping.damping_ratio = 1.0;
+  CHECK_THROWS_WITH(m.resolve(), Contains("rotor.blade.structural_damping.damping_ratio"));
+  m.rotor.blade.structural_damping.damping_ratio = 0.02;
+  CHECK_NOTHROW(m.resolve());
+}

@@ -28,7 +28,8 @@ struct RotorModel {
 
   /// Derived values and consistency checks for a model built in code (the case reader does the same with
   /// file positions): with rotor.radius_m set (> 0) the beam length is radius_m − root_radius_m, else
-  /// radius_m = root_radius_m + length_m; section stations on the blade and increasing. Throws
+  /// radius_m = root_radius_m + length_m; section stations on the blade and increasing;
+  /// structural damping μ ≥ 0, a modal target's ζ in [0, 1) and mode ≥ 1. Throws
   /// std::invalid_argument naming the field and the expected range.
   void resolve();
 };
