@@ -2,9 +2,9 @@
 // against the previous release for a same-run baseline:
 //   vacuum rotor and forward flight (Peters–He): marginal cost of a revolution, (wall(6) − wall(2)) / 4;
 //   cold-start trim of cases/seed_rotor_forward_flight_trim.yaml; the vacuum rotor with cyclic pitch as a
-//   periodic analysis; the fan plot and the 4-blade rotor's modes; cost growth per revolution in the number of
-//   blades (1, 2, 4, 8) and of beam elements (5, 10, 20, 40), with the exponent of a log–log fit.
-//   usage: rotorsim_bench_rotor_speed [quick]   (quick: skip the trim and the scaling)
+//   periodic analysis; the fan plot and the 4-blade rotor's modes; cost growth per revolution in the number
+//   of blades (1, 2, 4, 8) and of beam elements (5, 10, 20, 40), with the exponent of a log–log fit. usage:
+//   rotorsim_bench_rotor_speed [quick]   (quick: skip the trim and the scaling)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -65,16 +65,18 @@ int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "quick";
   const std::string vac = caseFile("seed_articulated_rotor_vacuum.yaml");
   const CaseSpec vacuum = readCase(vac, {"rotor.control.controls.cyclic_sin_deg=-1.0"});
-  std::printf("vacuum rotor (4 blades, 10 elements, 1 deg cyclic, bdf2, 360 steps/rev): %.1f ms per revolution\n",
-              1e3 * perRevolution(vacuum));
+  std::printf(
+      "vacuum rotor (4 blades, 10 elements, 1 deg cyclic, bdf2, 360 steps/rev): %.1f ms per revolution\n",
+      1e3 * perRevolution(vacuum));
   const CaseSpec ff = readCase(caseFile("seed_rotor_forward_flight_peters_he.yaml"));
-  std::printf("forward flight, Peters-He (fixed controls): %.1f ms per revolution\n", 1e3 * perRevolution(ff));
+  std::printf("forward flight, Peters-He (fixed controls): %.1f ms per revolution\n",
+              1e3 * perRevolution(ff));
 
   {
-    const CaseSpec s = readCase(vac, {"analysis={type: periodic, integrator: bdf2, steps_per_rev: 360, "
-                                      "initial_state: steady}",
-                                      "rotor.control.controls.cyclic_sin_deg=-2.0",
-                                      "rotor.control.controls.cyclic_cos_deg=1.0"});
+    const CaseSpec s = readCase(
+        vac, {"analysis={type: periodic, integrator: bdf2, steps_per_rev: 360, "
+              "initial_state: steady}",
+              "rotor.control.controls.cyclic_sin_deg=-2.0", "rotor.control.controls.cyclic_cos_deg=1.0"});
     const double t0 = now();
     const AnalysisResult r = RotorAnalysis(RotorModel::fromCase(s), AnalysisSettings::fromCase(s)).periodic();
     const double w = now() - t0;
@@ -86,13 +88,15 @@ int main(int argc, char** argv) {
     const CaseSpec s = readCase(caseFile("fan_plot_uniform_blade.yaml"));
     const double t0 = now();
     const AnalysisResult r = RotorAnalysis(RotorModel::fromCase(s), AnalysisSettings::fromCase(s)).modes();
-    std::printf("fan plot (40 elements, 5 spin rates, 12 modes): %.3f s%s\n", now() - t0, r.ok ? "" : " FAILED");
+    std::printf("fan plot (40 elements, 5 spin rates, 12 modes): %.3f s%s\n", now() - t0,
+                r.ok ? "" : " FAILED");
   }
   {
     const CaseSpec s = readCase(vac, {"analysis={type: modes}"});
     const double t0 = now();
     const AnalysisResult r = RotorAnalysis(RotorModel::fromCase(s), AnalysisSettings::fromCase(s)).modes();
-    std::printf("modes of the 4-blade vacuum rotor (20 modes): %.3f s%s\n", now() - t0, r.ok ? "" : " FAILED");
+    std::printf("modes of the 4-blade vacuum rotor (20 modes): %.3f s%s\n", now() - t0,
+                r.ok ? "" : " FAILED");
   }
   if (quick) return 0;
   {
@@ -100,15 +104,17 @@ int main(int argc, char** argv) {
     const double t0 = now();
     const AnalysisResult r = RotorAnalysis(RotorModel::fromCase(s), AnalysisSettings::fromCase(s)).trim();
     const RunStatistics& st = r.statistics;
-    std::printf("cold-start trim, forward flight: %s, %.2f s wall, %ld revolutions, %d iterations; assembly %.2f s, "
-                "factorization %.2f, solve %.2f, airloads %.2f, inflow %.2f\n",
-                r.ok ? "complete" : r.reason.c_str(), now() - t0, st.revolutions, r.trim ? r.trim->iterations : 0,
-                st.assembly_s, st.factorization_s, st.solve_s, st.airloads_s, st.inflow_s);
+    std::printf(
+        "cold-start trim, forward flight: %s, %.2f s wall, %ld revolutions, %d iterations; assembly %.2f s, "
+        "factorization %.2f, solve %.2f, airloads %.2f, inflow %.2f\n",
+        r.ok ? "complete" : r.reason.c_str(), now() - t0, st.revolutions, r.trim ? r.trim->iterations : 0,
+        st.assembly_s, st.factorization_s, st.solve_s, st.airloads_s, st.inflow_s);
   }
   {
     std::vector<double> n, t;
     for (int b : {1, 2, 4, 8}) {
-      const CaseSpec s = readCase(vac, {"rotor.blades=" + std::to_string(b), "rotor.control.controls.cyclic_sin_deg=-1.0"});
+      const CaseSpec s =
+          readCase(vac, {"rotor.blades=" + std::to_string(b), "rotor.control.controls.cyclic_sin_deg=-1.0"});
       n.push_back(b);
       t.push_back(perRevolution(s));
       std::printf("  %d blades: %.1f ms per revolution\n", b, 1e3 * t.back());
@@ -118,7 +124,8 @@ int main(int argc, char** argv) {
   {
     std::vector<double> n, t;
     for (int e : {5, 10, 20, 40}) {
-      const CaseSpec s = readCase(vac, {"rotor.blade.elements=" + std::to_string(e), "rotor.control.controls.cyclic_sin_deg=-1.0"});
+      const CaseSpec s = readCase(
+          vac, {"rotor.blade.elements=" + std::to_string(e), "rotor.control.controls.cyclic_sin_deg=-1.0"});
       n.push_back(e);
       t.push_back(perRevolution(s));
       std::printf("  %d elements: %.1f ms per revolution\n", e, 1e3 * t.back());

@@ -114,7 +114,8 @@ PetersHeInflow::PetersHeInflow(const PetersHeOptions& o) : opt_(o) {
         B_(i, 2) = -4.0 * s;
     }
   }
-  pow_ = Eigen::VectorXd::Zero(std::max(expA_.size() ? expA_.maxCoeff() : 0, expB_.size() ? expB_.maxCoeff() : 0) + 1);
+  pow_ = Eigen::VectorXd::Zero(
+      std::max(expA_.size() ? expA_.maxCoeff() : 0, expB_.size() ? expB_.maxCoeff() : 0) + 1);
   int max_r = 0;
   for (int i = 0; i < n_; ++i) max_r = std::max(max_r, harmonic(i));
   cos_ = Eigen::VectorXd::Ones(max_r + 1);

@@ -176,11 +176,72 @@ FloquetResult floquetAnalysis(RotorMarch& march, const MarchSnapshot& start, con
   const int n_max = std::min(S / 2 - 1, 40);
   const double odt = omega * march.dt();
   const double t0 = static_cast<double>(start.step) * march.dt();
-  for (const Ritz& r : ritz) {
+  // Near-degenerate multipliers (identical blades: each blade mode N times, exactly in hover) leave the
+  // eigenvectors of a cluster an arbitrary mix. Within a cluster take the combinations of definite blade
+  // wavenumber q (blade m's part ∝ e^{2πiqm/N}: q = 0 collective, N/2 differential, 1 and N − 1 the cyclic
+  // pair, the rest reactionless): for each q the eigenvectors of G_q = (P_q V_c)ᴴ(P_q V_c), greedily by
+  // energy, kept while independent; their multiplier is the Rayleigh quotient cᴴ H c of their Krylov
+  // coordinates.
+  struct Pick {
+    cd theta;
+    Eigen::VectorXcd v;  // weighted eigenvector (unit)
+    double residual;
+  };
+  std::vector<Pick> picks;
+  const Eigen::MatrixXcd Vm = V.leftCols(m).cast<cd>();
+  const Eigen::MatrixXcd Hm = H.topLeftCorner(m, m).cast<cd>();
+  for (std::size_t i0 = 0; i0 < ritz.size();) {
+    std::size_t i1 = i0 + 1;
+    while (i1 < ritz.size() && std::abs(ritz[i1].theta - ritz[i0].theta) <= 1e-5 * std::abs(ritz[i0].theta))
+      ++i1;
+    const auto k = static_cast<Eigen::Index>(i1 - i0);
+    if (k == 1 || !mbc_ok) {
+      for (std::size_t i = i0; i < i1; ++i)
+        picks.push_back({ritz[i].theta, Vm * ritz[i].y, ritz[i].residual});
+    } else {
+      Eigen::MatrixXcd C(m, k);
+      double res_max = 0;
+      for (Eigen::Index j = 0; j < k; ++j) {
+        C.col(j) = ritz[i0 + static_cast<std::size_t>(j)].y;
+        res_max = std::max(res_max, ritz[i0 + static_cast<std::size_t>(j)].residual);
+      }
+      const Eigen::MatrixXcd Vc = Vm * C;
+      struct Cand {
+        double energy;
+        Eigen::VectorXcd a;
+      };
+      std::vector<Cand> cands;
+      for (int q = 0; q < nb; ++q) {
+        Eigen::MatrixXcd Pq = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(blade0.size()), k);
+        for (std::size_t l = 0; l < blade0.size(); ++l)
+          for (int b = 0; b < nb; ++b)
+            Pq.row(static_cast<Eigen::Index>(l)) +=
+                std::polar(1.0 / nb, -2.0 * M_PI * q * b / nb) * Vc.row(same[l][static_cast<std::size_t>(b)]);
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(Pq.adjoint() * Pq);
+        for (Eigen::Index j = 0; j < k; ++j) cands.push_back({es.eigenvalues()(j), es.eigenvectors().col(j)});
+      }
+      std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.energy > b.energy; });
+      const Eigen::MatrixXcd Gram = Vc.adjoint() * Vc;
+      std::vector<Eigen::VectorXcd> basis;  // Gram-orthonormal coefficient vectors picked so far
+      for (const Cand& c : cands) {
+        if (static_cast<Eigen::Index>(basis.size()) == k) break;
+        Eigen::VectorXcd a = c.a;
+        for (const auto& b : basis) a -= (b.adjoint() * Gram * a)(0) * b;
+        const double nrm = std::sqrt(std::abs((a.adjoint() * Gram * a)(0)));
+        if (nrm < 0.3 * std::sqrt(std::abs((c.a.adjoint() * Gram * c.a)(0)))) continue;  // not independent
+        basis.push_back(a / nrm);
+        const Eigen::VectorXcd cc = C * c.a;
+        const cd theta = (cc.adjoint() * Hm * cc)(0) / cc.squaredNorm();
+        picks.push_back({theta, Vc * c.a, res_max});
+      }
+    }
+    i0 = i1;
+  }
+  for (const Pick& r : picks) {
     FloquetMode md;
     md.multiplier = r.theta;
     md.residual = r.residual;
-    Eigen::VectorXcd v = V.leftCols(m).cast<cd>() * r.y;  // weighted eigenvector
+    Eigen::VectorXcd v = r.v;  // weighted eigenvector
     Eigen::Index imax;
     v.cwiseAbs().maxCoeff(&imax);
     v *= std::abs(v(imax)) / v(imax);

@@ -124,8 +124,8 @@ private:
   std::vector<char> sine_;
   Eigen::VectorXd K_;
   Eigen::MatrixXd Gamma_, shape_, B_;
-  Eigen::MatrixXi expA_, expB_;  // X^expA + sgnB X^expB per entry
-  mutable Eigen::VectorXd pow_;     // lMatrix: X^k, k = 0 … max exponent (each std::pow once per call)
+  Eigen::MatrixXi expA_, expB_;        // X^expA + sgnB X^expB per entry
+  mutable Eigen::VectorXd pow_;        // lMatrix: X^k, k = 0 … max exponent (each std::pow once per call)
   mutable Eigen::VectorXd cos_, sin_;  // inflow, addSectionLoad, inflowGradient: cos rψ, sin rψ, r = 0 … M
   void trig(double psi) const;
   Eigen::MatrixXd sgnB_;
