@@ -240,6 +240,12 @@ void checkEcho(const CaseSpec& c) {
   const AnalysisSpec& a = c.analysis;
   e.text("analysis.type", analysisName(a.type));
   e.integer("analysis.steps_per_rev", a.steps_per_rev);
+  e.text("analysis.periodic.method", a.periodic.method == PeriodicSpec::Method::Anderson ? "anderson" : "march");
+  e.integer("analysis.periodic.memory", a.periodic.memory);
+  e.integer("analysis.floquet.modes", a.floquet.modes);
+  e.num("analysis.floquet.perturbation", a.floquet.perturbation);
+  e.num("analysis.floquet.tol", a.floquet.tol);
+  e.integer("analysis.floquet.max_krylov", a.floquet.max_krylov);
   e.num("analysis.periodic.tol_state", a.periodic.tol_state);
   e.num("analysis.periodic.tol_CT_over_sigma", a.periodic.tol_CT_over_sigma);
   e.num("analysis.periodic.tol_beta_rad", a.periodic.tol_beta_rad);

@@ -112,6 +112,17 @@ files:
       # ζ = -Re s/|s| is a ratio (scale 1); the undamped beam's exact ζ is 0 and the eigen-solver's round-off
       # gives |ζ| up to 4e-10 (fan plot at Ω = 0), moved by up to 5e-10 by a round-off change
       damping_ratio: {abs: 1.0e-8}
+  floquet.csv:
+    keys: [mode]
+    scale_columns: {frequency: ["*frequency_hz", "*frequency_per_rev"], exponent: [real_1_s, imag_rad_s],
+                    multiplier: [multiplier_re, multiplier_im, multiplier_abs]}
+    # the monodromy products are central differences of marches converged to Newton's 1e-10 with ε = 1e-4:
+    # a round-off change that moves one Newton iteration count moves a product by ~tol/ε = 1e-6 of its size;
+    # modes of a degenerate cluster (identical blades) swap order within 1e-7 of |s|
+    rel: 1.0e-5
+    columns:
+      damping_ratio: {abs: 1.0e-5}
+      ritz_residual: {skip: true}    # the Arnoldi residual of an accepted pair: below floquet.tol, its value noise
   fan_plot.csv:
     keys: [omega_rad_s, mode]
     scale_columns: {frequency: ["*frequency_hz", frequency_per_rev], eigenvalue: [real_1_s, imag_rad_s]}
@@ -163,6 +174,7 @@ files:
         - "trim.jacobian_builds"
         - "trim.periodic_solutions_at_max_revolutions"
         - "trim.revolutions"
+        - "periodic.floquet.*"        # revolutions, Arnoldi dimension and wall time of the Floquet analysis
 
 # Per-case overrides, where a case amplifies round-off beyond the default (measured: the same source built with
 # FMA contraction, -mfma -ffp-contract=fast, and runs with one input perturbed by one ulp, against the
