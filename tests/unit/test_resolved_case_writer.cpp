@@ -240,7 +240,8 @@ void checkEcho(const CaseSpec& c) {
   const AnalysisSpec& a = c.analysis;
   e.text("analysis.type", analysisName(a.type));
   e.integer("analysis.steps_per_rev", a.steps_per_rev);
-  e.text("analysis.periodic.method", a.periodic.method == PeriodicSpec::Method::Anderson ? "anderson" : "march");
+  e.text("analysis.periodic.method",
+         a.periodic.method == PeriodicSpec::Method::Anderson ? "anderson" : "march");
   e.integer("analysis.periodic.memory", a.periodic.memory);
   e.integer("analysis.floquet.modes", a.floquet.modes);
   e.num("analysis.floquet.perturbation", a.floquet.perturbation);
