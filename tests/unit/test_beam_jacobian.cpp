@@ -10,13 +10,15 @@
 #include <catch2/catch.hpp>
 
 #include <unsupported/Eigen/AutoDiff>
-#include "fd_jacobian.hpp"
+#include "jacobian_check.hpp"
 
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "support/test_blades.hpp"
 
 using namespace rotorsim;
 using namespace rotorsim::testing;
+
+using rotorsim::test::checkAgainstFiniteDifferences;
 
 namespace {
 
@@ -54,22 +56,6 @@ BeamSystem makeSystem(int n, double omega, int order = 1) {
   d.values = {(Eigen::Matrix<double, 6, 1>() << 0.1, 0.2, 3, 0.05, 0.01, 0).finished(),
               (Eigen::Matrix<double, 6, 1>() << 0.3, -0.2, 5, -0.05, 0.02, 0.01).finished()};
   return BeamSystem(buildBeamModel(twistedBlade(n, order), 0.05), omega, TimeFunction{}, loads, {d});
-}
-
-void checkAgainstFiniteDifferences(BeamSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
-                                   double c) {
-  const int n = sys.size();
-  Eigen::VectorXd r(n);
-  sys.evaluate(0.37, x, xd, c, r, true);
-  const Eigen::MatrixXd J = Eigen::MatrixXd(sys.jacobian().toEigen());
-  const Eigen::MatrixXd Jfd = rotorsim::test::finiteDifferenceJacobian(sys, 0.37, x, xd, c);
-  for (int i = 0; i < n; ++i) {
-    const double scale = std::max(1.0, J.row(i).cwiseAbs().maxCoeff());
-    for (int k = 0; k < n; ++k) {
-      INFO("row " << i << " col " << k << " analytic " << J(i, k) << " fd " << Jfd(i, k));
-      REQUIRE(std::abs(J(i, k) - Jfd(i, k)) <= 1e-6 * scale);
-    }
-  }
 }
 
 }  // namespace

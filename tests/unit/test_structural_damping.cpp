@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <unsupported/Eigen/AutoDiff>
-#include "fd_jacobian.hpp"
+#include "jacobian_check.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_reader.hpp"
@@ -23,6 +23,8 @@
 using namespace rotorsim;
 using namespace rotorsim::testing;
 using Catch::Matchers::Contains;
+
+using rotorsim::test::checkAgainstFiniteDifferences;
 
 namespace {
 
@@ -61,22 +63,6 @@ BeamSystem dampedSystem(int order, const Vec6& mu) {
 
 const Vec6 kScalarMu = Vec6::Constant(2e-3);
 const Vec6 kVectorMu = (Vec6() << 1e-3, 0.0, 3e-3, 2e-3, 5e-4, 4e-3).finished();
-
-void checkAgainstFiniteDifferences(BeamSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
-                                   double c) {
-  const int n = sys.size();
-  Eigen::VectorXd r(n);
-  sys.evaluate(0.37, x, xd, c, r, true);
-  const Eigen::MatrixXd J = Eigen::MatrixXd(sys.jacobian().toEigen());
-  const Eigen::MatrixXd Jfd = rotorsim::test::finiteDifferenceJacobian(sys, 0.37, x, xd, c);
-  for (int i = 0; i < n; ++i) {
-    const double scale = std::max(1.0, J.row(i).cwiseAbs().maxCoeff());
-    for (int k = 0; k < n; ++k) {
-      INFO("row " << i << " col " << k << " analytic " << J(i, k) << " fd " << Jfd(i, k));
-      REQUIRE(std::abs(J(i, k) - Jfd(i, k)) <= 1e-6 * scale);
-    }
-  }
-}
 
 }  // namespace
 
