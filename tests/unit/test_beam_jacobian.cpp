@@ -11,6 +11,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 #include "jacobian_check.hpp"
+#include "point_jacobian_check.hpp"
 
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "support/test_blades.hpp"
@@ -127,29 +128,7 @@ TEST_CASE("Beam point Jacobian = automatic differentiation of the point kernel",
   const auto o = beamPointResidual<AD>(p, rbar, a, omega);
   BeamPointJacobian jac;
   beamPointJacobian(p, rbar, s, omega, c, jac);
-  auto compare = [&](const Vec3<AD>& out, bool (*used)(int, int), int row,
-                     const std::array<Mat3<double>, kCols>& an_row, const char* what) {
-    Eigen::Matrix<double, 3, 18> ad;
-    for (int i = 0; i < 3; ++i) ad.row(i) = out(i).derivatives().transpose();
-    const double scale = std::max(1.0, ad.cwiseAbs().maxCoeff());
-    for (int col = 0; col < kCols; ++col) {
-      const Eigen::Matrix3d an = used(row, col) ? an_row[col] : Eigen::Matrix3d::Zero();
-      INFO(what << " row " << row << " col block " << col << " order " << order << "\nanalytic\n"
-                << an << "\nAD\n"
-                << ad.middleCols<3>(3 * col));
-      CHECK((an - ad.middleCols<3>(3 * col)).cwiseAbs().maxCoeff() <= 1e-10 * scale);
-    }
-  };
-  for (int r = 0; r < kWeakRows; ++r) {
-    compare(
-        o.flux[r], [](int q, int c2) { return beamFluxUsed(q, c2); }, r, jac.flux[r], "flux");
-    compare(
-        o.source[r], [](int q, int c2) { return beamSourceUsed(q, c2); }, r, jac.source[r], "source");
-  }
-  compare(
-      o.fP, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFP, jac.velocity[kFP], "f_P");
-  compare(
-      o.fH, [](int q, int c2) { return beamVelocityUsed(q, c2); }, kFH, jac.velocity[kFH], "f_H");
+  rotorsim::test::checkPointJacobianAgainstAD(o, jac, order, false, true);
 }
 
 TEST_CASE("A rigid-body rotation of the undeformed beam gives zero strain residual", "[unit]") {

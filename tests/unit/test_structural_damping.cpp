@@ -13,6 +13,7 @@
 #include <sstream>
 #include <unsupported/Eigen/AutoDiff>
 #include "jacobian_check.hpp"
+#include "point_jacobian_check.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/case_reader.hpp"
@@ -121,25 +122,7 @@ TEST_CASE("Damped beam point Jacobian = automatic differentiation of the point k
   const auto o = beamPointResidual<AD>(p, rbar, a, omega);
   BeamPointJacobian jac;
   beamPointJacobian(p, rbar, s, omega, c, jac);
-  auto compare = [&](const Vec3<AD>& out, bool (*used)(int, int), int row,
-                     const std::array<Mat3<double>, kCols>& an_row, const char* what) {
-    Eigen::Matrix<double, 3, 18> ad;
-    for (int i = 0; i < 3; ++i) ad.row(i) = out(i).derivatives().transpose();
-    const double scale = std::max(1.0, ad.cwiseAbs().maxCoeff());
-    for (int col = 0; col < kCols; ++col) {
-      const Eigen::Matrix3d an = used(row, col) ? an_row[col] : Eigen::Matrix3d::Zero();
-      INFO(what << " row " << row << " col block " << col << " order " << order << "\nanalytic\n"
-                << an << "\nAD\n"
-                << ad.middleCols<3>(3 * col));
-      CHECK((an - ad.middleCols<3>(3 * col)).cwiseAbs().maxCoeff() <= 1e-10 * scale);
-    }
-  };
-  for (int r = 0; r < kWeakRows; ++r) {
-    compare(
-        o.flux[r], [](int q, int c2) { return beamFluxUsed(q, c2, true); }, r, jac.flux[r], "flux");
-    compare(
-        o.source[r], [](int q, int c2) { return beamSourceUsed(q, c2); }, r, jac.source[r], "source");
-  }
+  rotorsim::test::checkPointJacobianAgainstAD(o, jac, order, true, false);
 }
 
 TEST_CASE("Damping map D S and the differential mask", "[unit]") {
