@@ -75,6 +75,7 @@ install(TARGETS rotorsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(ROTORSIM_PUBLIC_HEADERS
   core/channel_table.hpp core/errors.hpp math/time_function.hpp
   io/case_reader.hpp io/case_spec.hpp io/csv_table.hpp io/output_folder.hpp io/run_case.hpp
+  io/checked_file.hpp io/output_transaction.hpp core/interrupt.hpp
   simulation/analysis_result.hpp simulation/rotor_analysis.hpp simulation/rotor_model.hpp)
 file(GLOB ROTORSIM_MODEL_HEADERS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim
   ${CMAKE_CURRENT_SOURCE_DIR}/include/rotorsim/model/*.hpp)

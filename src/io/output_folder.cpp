@@ -1,11 +1,15 @@
 #include "rotorsim/io/output_folder.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "rotorsim/io/resolved_case_writer.hpp"
@@ -14,15 +18,34 @@ namespace rotorsim {
 
 namespace {
 
-std::runtime_error writeError(const std::string& path) {
-  return std::runtime_error("cannot write " + path + ": " + std::strerror(errno ? errno : EIO));
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
+/// A YAML double-quoted scalar on one line: quotes, backslashes and control characters escaped.
 std::string yamlString(const std::string& s) {
   std::string o = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    o += ch;
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (ch == '\n') {
+      o += "\\n";
+    } else if (ch == '\t') {
+      o += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", u);
+      o += b;
+    } else {
+      o += ch;
+    }
   }
   return o + "\"";
 }
@@ -54,58 +77,69 @@ void writeIdaStatistics(std::ostream& y, const RunStatistics& st) {
 
 // ----------------------------------------------------------------------------------------- table files --
 
-TableFile::TableFile(const std::string& path, const ChannelTable& table) : path_(path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_symlink(path, ec)) fs::remove(path, ec);  // never write through a link out of the folder
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
+TableFile::TableFile(const std::string& path, const ChannelTable& table) : file_(path) {
   const auto& cols = table.columns();
-  for (std::size_t i = 0; i < cols.size(); ++i) std::fprintf(f_, "%s%s", i ? "," : "", cols[i].c_str());
-  std::fputc('\n', f_);
-  check();
-}
-
-TableFile::~TableFile() {
-  if (f_) std::fclose(f_);
-}
-
-void TableFile::check() {
-  if (std::ferror(f_)) throw writeError(path_);
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (i) file_.put(',');
+    file_.write(cols[i]);
+  }
+  file_.put('\n');
+  file_.flush();
 }
 
 void TableFile::sync(const ChannelTable& t) {
   const std::size_t n = t.columnCount(), first = t.rowsDropped(), rows = first + t.rows();
   const int digits = t.digits();
   if (written_ < first)
-    throw std::logic_error("rows of " + t.name() + " were dropped before " + path_ + " got them");
+    throw std::logic_error("rows of " + t.name() + " were dropped before " + path() + " got them");
   for (; written_ < rows; ++written_) {
     const auto v = t.row(written_ - first);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(v[i]))
+        throw NonFiniteOutput("a non-finite value (" + std::string(std::isnan(v[i]) ? "NaN" : "inf") +
+                              ") in " + path() + ", column " + t.columns()[i] + ", data row " +
+                              std::to_string(written_ + 1) + " (" + t.columns()[0] + " = " +
+                              std::to_string(v[0]) + "): not written");
     for (std::size_t i = 0; i < n; ++i) {
-      if (i) std::fputc(',', f_);
+      if (i) file_.put(',');
       if (t.isInteger(i))
-        std::fprintf(f_, "%lld", static_cast<long long>(std::llround(v[i])));
+        file_.printf("%lld", static_cast<long long>(std::llround(v[i])));
       else
-        std::fprintf(f_, "%.*g", digits, v[i] == 0.0 ? 0.0 : v[i]);  // no "-0"
+        file_.printf("%.*g", digits, v[i] == 0.0 ? 0.0 : v[i]);  // no "-0"
     }
-    std::fputc('\n', f_);
+    file_.put('\n');
   }
-  if (std::fflush(f_) != 0) throw writeError(path_);
-  check();
+  file_.flush();
 }
 
-void TableFile::close() {
-  if (!f_) return;
-  const bool bad = std::ferror(f_) != 0;
-  const int rc = std::fclose(f_);
-  f_ = nullptr;
-  if (bad || rc != 0) throw writeError(path_);
-}
+void TableFile::close() { file_.close(); }
 
 // ------------------------------------------------------------------------------------- the output folder --
 
 OutputFolder::OutputFolder(std::string dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
+}
+
+namespace {
+/// Writes run.yaml through run.yaml.tmp and a rename: a reader sees the old or the new file, whole.
+template <class Write>
+void replaceRunYaml(const std::string& dir, Write&& write) {
+  const std::string tmp = dir + "/run.yaml.tmp", final_path = dir + "/run.yaml";
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  std::ostringstream y;
+  write(y);
+  CheckedFile f(tmp);
+  f.write(y.str());
+  f.close();
+  std::filesystem::rename(tmp, final_path, ec);
+  if (ec) throw OutputWriteError("cannot rename " + tmp + " to " + final_path + ": " + ec.message());
+  syncDirectory(dir);
+}
+}  // namespace
+
+void OutputFolder::start(const CaseSpec& spec) {
+  replaceRunYaml(dir_, [&](std::ostream& y) { writeRunningYaml(y, spec); });
 }
 
 void OutputFolder::sync(const AnalysisResult& result) {
@@ -121,89 +155,94 @@ void OutputFolder::finish(const CaseSpec& spec, const AnalysisResult& result) {
   sync(result);
   for (auto& [name, f] : files_) f->close();
   if (!result.airfoil_tables.empty()) {
-    std::ofstream af(dir_ + "/airfoil_used.csv");
-    af << result.airfoil_tables;
-    if (!af.flush()) throw writeError(dir_ + "/airfoil_used.csv");
+    CheckedFile af(dir_ + "/airfoil_used.csv");
+    af.write(result.airfoil_tables);
+    af.close();
   }
   if (result.analysis == "modes")
     writeModesCsv(dir_, result, spec.rotor.omega_rad_s, !spec.analysis.modes.omega_sweep_rad_s.empty());
   if (result.periodic && result.periodic->have_output_revolution)
     writeHarmonicsCsv(dir_ + "/harmonics.csv", result);
   if (!result.floquet.empty()) writeFloquetCsv(dir_ + "/floquet.csv", result);
-  std::ofstream y(dir_ + "/run.yaml");
-  writeRunYaml(y, spec, result);
-  if (!y.flush()) throw writeError(dir_ + "/run.yaml");
+  replaceRunYaml(dir_, [&](std::ostream& y) { writeRunYaml(y, spec, result); });
+}
+
+void OutputFolder::writeRunYamlOnly(const CaseSpec& spec, const AnalysisResult& result) {
+  replaceRunYaml(dir_, [&](std::ostream& y) { writeRunYaml(y, spec, result); });
 }
 
 void writeHarmonicsCsv(const std::string& path, const AnalysisResult& result) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
-  std::fputs("quantity,blade,n,cos,sin,amplitude,phase_deg\n", f);
+  CheckedFile f(path);
+  f.write("quantity,blade,n,cos,sin,amplitude,phase_deg\n");
   for (const HarmonicRecord& r : result.harmonics) {
     const double amp = r.amplitude(), phase = r.phaseDeg();
-    std::fprintf(f, "%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
-                 r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
+    f.printf("%s,%d,%d,%.12g,%.12g,%.12g,%.9g\n", r.quantity.c_str(), r.blade, r.n,
+             r.cos == 0.0 ? 0.0 : r.cos, r.sin == 0.0 ? 0.0 : r.sin, amp, phase == 0.0 ? 0.0 : phase);
   }
-  const bool bad = std::ferror(f) != 0;
-  if (std::fclose(f) != 0 || bad) throw writeError(path);
+  f.close();
 }
 
 void writeFloquetCsv(const std::string& path, const AnalysisResult& result) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot open " + path + " for writing");
-  std::fputs(
+  CheckedFile f(path);
+  f.write(
       "mode,frequency_hz,frequency_per_rev,damping_ratio,kind,mbc,fixed_frequency_hz,"
       "fixed_frequency_per_rev,real_1_s,imag_rad_s,multiplier_re,multiplier_im,multiplier_abs,"
-      "ritz_residual\n",
-      f);
+      "ritz_residual\n");
   for (const FloquetRecord& m : result.floquet)
-    std::fprintf(f, "%d,%.12g,%.12g,%.6g,%s,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.3g\n", m.mode,
-                 m.frequency_hz, m.frequency_per_rev, m.damping_ratio, m.kind.c_str(), m.mbc.c_str(),
-                 m.fixed_frequency_hz, m.fixed_frequency_per_rev, m.exponent.real(), m.exponent.imag(),
-                 m.multiplier.real(), m.multiplier.imag(), std::abs(m.multiplier), m.residual);
-  const bool bad = std::ferror(f) != 0;
-  if (std::fclose(f) != 0 || bad) throw writeError(path);
+    f.printf("%d,%.12g,%.12g,%.6g,%s,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.3g\n", m.mode,
+             m.frequency_hz, m.frequency_per_rev, m.damping_ratio, m.kind.c_str(), m.mbc.c_str(),
+             m.fixed_frequency_hz, m.fixed_frequency_per_rev, m.exponent.real(), m.exponent.imag(),
+             m.multiplier.real(), m.multiplier.imag(), std::abs(m.multiplier), m.residual);
+  f.close();
 }
 
 void writeModesCsv(const std::string& dir, const AnalysisResult& result, double /*nominal_omega_rad_s*/,
                    bool fan_plot) {
   const char* header =
       "mode,frequency_hz,frequency_per_rev,damping_ratio,kind,natural_frequency_hz,real_1_s,imag_rad_s\n";
-  auto row = [](std::FILE* f, const ModeRecord& m) {
-    std::fprintf(f, "%d,%.12g,%.12g,%.6g,%s,%.12g,%.12g,%.12g\n", m.mode, m.frequency_hz, m.frequency_per_rev,
-                 m.damping_ratio, m.kind.c_str(), m.natural_frequency_hz, m.eigenvalue.real(),
-                 m.eigenvalue.imag());
+  auto row = [](CheckedFile& f, const ModeRecord& m) {
+    f.printf("%d,%.12g,%.12g,%.6g,%s,%.12g,%.12g,%.12g\n", m.mode, m.frequency_hz, m.frequency_per_rev,
+             m.damping_ratio, m.kind.c_str(), m.natural_frequency_hz, m.eigenvalue.real(),
+             m.eigenvalue.imag());
   };
-  auto close = [](std::FILE* f, const std::string& path) {
-    const bool bad = std::ferror(f) != 0;
-    if (std::fclose(f) != 0 || bad) throw writeError(path);
-  };
-  const std::string mp = dir + "/modes.csv";
-  std::FILE* f = std::fopen(mp.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + mp);
-  std::fputs(header, f);
+  CheckedFile f(dir + "/modes.csv");
+  f.write(header);
   for (const ModeRecord& m : result.modes)
     if (!m.fan_plot) row(f, m);
-  close(f, mp);
+  f.close();
   if (!fan_plot) return;
-  const std::string fp = dir + "/fan_plot.csv";
-  f = std::fopen(fp.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + fp);
-  std::fprintf(f, "omega_rad_s,omega_rpm,%s", header);
+  CheckedFile fp(dir + "/fan_plot.csv");
+  fp.printf("omega_rad_s,omega_rpm,%s", header);
   for (const ModeRecord& m : result.modes)
     if (m.fan_plot) {
-      std::fprintf(f, "%.12g,%.12g,", m.omega_rad_s, m.omega_rad_s * 30.0 / M_PI);
-      row(f, m);
+      fp.printf("%.12g,%.12g,", m.omega_rad_s, m.omega_rad_s * 30.0 / M_PI);
+      row(fp, m);
     }
-  close(f, fp);
+  fp.close();
 }
 
 // ---------------------------------------------------------------------------------------------- run.yaml --
 
+std::string statusWord(const AnalysisResult& r) {
+  return r.ok ? "complete" : r.interrupted ? "interrupted" : "failed";
+}
+
+void writeRunningYaml(std::ostream& y, const CaseSpec& spec) {
+  y << "status: running\n";
+  y << "reason: \"in progress: the CSV files hold the rows computed so far\"\n";
+  y << "pid: " << ::getpid() << "\n";
+  y << "started_utc: " << yamlString(utcNow()) << "\n";
+  y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
+  y << "case_file: " << yamlString(spec.file) << "\n";
+  writeConventions(y);
+  y << "input:\n";
+  writeResolvedCase(y, spec);
+}
+
 void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r) {
   const RunStatistics& st = r.statistics;
   if (r.analysis == "modes") {
-    y << "status: " << (r.ok ? "complete" : "failed") << "\n";
+    y << "status: " << statusWord(r) << "\n";
     y << "reason: " << yamlString(r.reason) << "\n";
     y << "code_version: " << yamlString(ROTORSIM_VERSION) << "\n";
     y << "case_file: " << yamlString(spec.file) << "\n";
@@ -219,7 +258,7 @@ void writeRunYaml(std::ostream& y, const CaseSpec& spec, const AnalysisResult& r
   }
   const bool periodic = r.periodic.has_value();
   y << std::setprecision(12);
-  y << "status: " << (r.ok ? "complete" : "failed") << "\n";
+  y << "status: " << statusWord(r) << "\n";
   y << "reason: " << yamlString(r.reason) << "\n";
   if (!r.ok) {
     y << "failure:\n";

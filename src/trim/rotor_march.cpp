@@ -1,5 +1,7 @@
 #include "rotorsim/trim/rotor_march.hpp"
 
+#include "rotorsim/core/interrupt.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -121,12 +123,14 @@ bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, 
       ct_[k] = aero_ ? aero_->totals().CT_over_sigma : 0.0;
     }
     if (observe) observe(n, t, x_, xdot_);
-    if (stop_) {
+    if (stop_ || interruptRequested()) {  // an observer's request, or SIGINT/SIGTERM (core/interrupt.hpp)
+      stop_ = true;
       ok = false;
       last_ = Bdf2Result{};
       last_.failed_step = n;
       last_.failed_time = t;
-      last_.reason = "stopped after the step";
+      last_.reason = interruptRequested() ? "interrupted after step " + std::to_string(n)
+                                          : std::string("stopped after the step");
       break;
     }
   }

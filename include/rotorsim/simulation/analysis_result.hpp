@@ -124,7 +124,8 @@ struct FloquetRecord {
 struct AnalysisResult {
   std::string analysis;  // static | transient | modes | periodic | trim
   bool ok = false;
-  std::string reason;  // why it failed ("" when complete)
+  std::string reason;        // why it failed ("" when complete)
+  bool interrupted = false;  // stopped by a signal (core/interrupt.hpp): run.yaml says `interrupted`
   std::optional<FailureLocation> failure;
   std::string failure_results_note;  // what the channels of a failed run hold
   double wall_time_s = 0.0;
