@@ -83,9 +83,10 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, const RunOpt
   try {
     folder.finish(resolved, res);
   } catch (const std::exception& e) {  // a full disk: say so, and keep run.yaml truthful if it can be written
+    if (write_error.empty())           // else the first failed write is the reason already
+      res.reason = std::string(e.what()) + (res.reason.empty() ? "" : " (after: " + res.reason + ")");
     res.ok = false;
     res.interrupted = false;
-    res.reason = e.what();
     for (std::size_t at; (at = res.reason.find(tx.stagingDir())) != std::string::npos;)
       res.reason.replace(at, tx.stagingDir().size(), tx.finalDir());
     try {
