@@ -135,6 +135,13 @@ OutputTransaction::OutputTransaction(const std::string& dir, PreviousResults pre
                        " that was killed left it)");
   }
 
+  // NAME.old-*: a previous result on its way out when a run was killed; delete it.
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(name_ + ".old-", 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec))
+      fs::remove_all(e.path(), ec);
+  }
+
   // The staging folder: new, ours.
   for (int k = 0; k < 1000 && staging_.empty(); ++k) {
     const fs::path s = parent / (name_ + ".running-" + pid + (k ? "-" + std::to_string(k) : ""));
@@ -176,8 +183,12 @@ CommitOutcome OutputTransaction::commit() {
             !isEmptyDir(prev))
           throw OutputWriteError(prev.string() + " is not a rotorsim output folder; the results stay in " +
                                  staging_);
-        fs::remove_all(prev, ec);
-        if (ec) throw OutputWriteError("cannot remove " + prev.string() + ": " + ec.message());
+        // out of the way in one rename, then deleted: a kill during the deletion leaves only a NAME.old-*
+        // folder (which the next run deletes), never a half-deleted NAME.previous
+        const fs::path trash = parent / (name_ + ".old-" + std::to_string(::getpid()));
+        fs::remove_all(trash, ec);
+        renameOrThrow(prev, trash);
+        fs::remove_all(trash, ec);
       }
       renameOrThrow(p, prev);
       out.previous_moved_to = prev.string();
