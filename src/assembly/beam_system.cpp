@@ -172,10 +172,16 @@ void BeamSystem::buildLayout() {
   // Force scale of the residual rows and of F: the load level (centrifugal, applied point and distributed
   // loads); the bending stiffness over L² (the force that bends the beam by a radian) only when there is no
   // load, since for a very stiff blade it would put real loads below Newton's tolerance.
+  // (norm() squares: beyond ~1e154 N it overflows to inf, which would scale every residual to 0; the
+  // overflow-safe stableNorm() then. NewtonSolver refuses any scale that is still not finite.)
+  const auto size = [](const Eigen::Vector3d& v) {
+    const double n = v.norm();
+    return std::isfinite(n) ? n : v.stableNorm();
+  };
   double f_ref = mu * omega0_ * omega0_ * L * L;
-  for (const auto& pl : point_loads_) f_ref = std::max({f_ref, pl.force_N.norm(), pl.moment_Nm.norm() / L});
+  for (const auto& pl : point_loads_) f_ref = std::max({f_ref, size(pl.force_N), size(pl.moment_Nm) / L});
   for (const auto& d : dist_loads_)
-    for (const auto& v : d.values) f_ref = std::max({f_ref, v.head<3>().norm() * L, v.tail<3>().norm()});
+    for (const auto& v : d.values) f_ref = std::max({f_ref, size(v.head<3>()) * L, size(v.tail<3>())});
   if (!(f_ref > 0.0)) f_ref = model_.max_bending_stiffness / (L * L);
   f_ref = std::max(f_ref, 1e-9);
   const double v_ref = std::max(std::abs(omega0_) * L, std::sqrt(f_ref / mu));

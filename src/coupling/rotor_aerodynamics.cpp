@@ -1,5 +1,6 @@
 #include "rotorsim/coupling/rotor_aerodynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,6 +19,9 @@ struct RotorAerodynamics::InflowModel {
   virtual bool update(double dt, const InflowInput& in) = 0;
   virtual double lambda(double rbar, double psi) const = 0;
   virtual void setUniform(double) {}
+  /// Momentum inflow: dλ_i/dC_T of the last solution (the momentum Jacobian, 1/(∂R/∂λ)); others 0.
+  virtual double dLambdaDCT() const { return 0.0; }
+  virtual bool finite() const = 0;
   virtual std::shared_ptr<InflowModel> clone() const = 0;
   virtual Eigen::VectorXd stateVector() const = 0;
   virtual void setStateVector(const Eigen::VectorXd& v) = 0;
@@ -48,6 +52,15 @@ struct InflowAdapter final : RotorAerodynamics::InflowModel {
   void setUniform(double l) override {
     if constexpr (std::is_same_v<M, MomentumInflow>) m.setStates(typename M::State(l));
   }
+  double dLambdaDCT() const override {
+    if constexpr (std::is_same_v<M, MomentumInflow>) {
+      typename M::Matrix dr, drd;
+      m.jacobian(m.states(), m.input(), dr, drd);  // R = 2 (λ/κ) √(…) − C_T: dλ/dC_T = 1/(∂R/∂λ)
+      return dr(0, 0) != 0.0 ? 1.0 / dr(0, 0) : 0.0;
+    }
+    return 0.0;
+  }
+  bool finite() const override { return m.states().allFinite(); }
   std::shared_ptr<RotorAerodynamics::InflowModel> clone() const override {
     return std::make_shared<InflowAdapter<M>>(*this);
   }
@@ -318,7 +331,43 @@ void RotorAerodynamics::updateInflow() {
 }
 
 void RotorAerodynamics::advanceInflow(double dt) {
-  if (inflow_) inflow_->update(dt, inflowInput());
+  if (!inflow_) return;
+  if (!uniformInflow() || dCT_dlambda_ == 0.0) {
+    inflow_->update(dt, inflowInput());
+    return;
+  }
+  const double l0 = inflow_->lambda(0.0, 0.0);
+  inflow_->update(dt, inflowInput());
+  const double lm = inflow_->lambda(0.0, 0.0);
+  inflow_gain_ = inflow_->dLambdaDCT() * dCT_dlambda_;
+  // The explicit update λ ← λ_m has error gain G per step; below −1 it diverges, alternating (the
+  // low-thrust hover of the seed rotor: G ≈ −2.1 at λ = 0.012). Newton on f(λ) = λ − λ_m(C_T(λ)), f' = 1 − G.
+  if (inflow_gain_ < -kExplicitGainLimit) inflow_->setUniform(l0 + (lm - l0) / (1.0 - inflow_gain_));
+}
+
+void RotorAerodynamics::computeLoadsWithInflowGain(double t, const Eigen::VectorXd& X, bool record) {
+  if (inflow_ && uniformInflow()) {
+    const double l = inflow_->lambda(0.0, 0.0);
+    const double d = 1e-6 * std::max(std::abs(l), 1e-3);  // forward difference: C_T is smooth in λ
+    inflow_->setUniform(l + d);
+    computeLoads(t, X, false);
+    const double ct_plus = totals_.CT;
+    inflow_->setUniform(l);
+    computeLoads(t, X, record);
+    dCT_dlambda_ = (ct_plus - totals_.CT) / d;
+    return;
+  }
+  computeLoads(t, X, record);
+}
+
+const char* RotorAerodynamics::invalidValue() const {
+  for (double v : {totals_.thrust_N, totals_.torque_Nm, totals_.CT, totals_.CL, totals_.CM})
+    if (!std::isfinite(v)) return "the rotor airload totals are not finite";
+  for (const auto& blade : nodal_)
+    for (const auto& v : blade)
+      if (!v.allFinite()) return "the sectional airloads are not finite";
+  if (inflow_ && !inflow_->finite()) return "the inflow state is not finite";
+  return nullptr;
 }
 
 double RotorAerodynamics::inducedInflow(double rbar, double psi) const {
@@ -329,12 +378,14 @@ RotorAerodynamics::State RotorAerodynamics::saveState() const {
   State s;
   if (inflow_) s.inflow = inflow_->clone();
   s.totals = totals_;
+  s.dCT_dlambda = dCT_dlambda_;
   return s;
 }
 
 void RotorAerodynamics::restoreState(const State& s) {
   if (inflow_ && s.inflow) inflow_ = s.inflow->clone();
   totals_ = s.totals;
+  dCT_dlambda_ = s.dCT_dlambda;
 }
 
 Eigen::VectorXd RotorAerodynamics::inflowStates(const State& s) {
@@ -413,6 +464,10 @@ CoupledSteadyResult solveCoupledSteady(MultiBladeSystem& sys, RotorAerodynamics&
       return res;
     }
     aero.computeLoads(0.0, x);
+    if (const char* bad = aero.invalidValue()) {
+      res.reason = std::string(bad) + " (steady aeroelastic coupling, exchange " + std::to_string(k) + ")";
+      return res;
+    }
     const double ct = aero.totals().CT;
     res.thrust_change = std::abs(ct - ct_prev);
     if (k > 1 && res.thrust_change < tol && std::abs(aero.lambda0() - lam_prev) < tol) {

@@ -10,7 +10,7 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
   const MapView m = map(t, "analysis",
                         {"type", "integrator", "dt_s", "steps_per_rev", "t_end_s", "revolutions", "newton",
                          "initial_state", "output_every", "linear_solver", "jacobian_update", "continuation",
-                         "modes", "ida", "generalized_alpha", "periodic", "floquet"});
+                         "modes", "ida", "generalized_alpha", "periodic", "floquet", "checks"});
   AnalysisSpec& a = c.analysis;
   const Tree& type_node = m.need("type", "type: static | transient | modes | periodic | trim");
   const std::string type =
@@ -102,6 +102,12 @@ void Reader::readAnalysis(const MapView& top, CaseSpec& c) const {
     f.tol = numberOr(fm, "tol", f.tol, kPositive);
     if (auto v = optInteger(fm, "max_krylov", kAtLeast1)) f.max_krylov = static_cast<int>(*v);
     if (f.modes == 0) f.modes = 12;
+  }
+
+  if (const Tree* n = m.get("checks")) {  // validity checks of the answer (docs/theory.md)
+    const MapView cm = map(*n, m.at("checks"), {"strain_limit", "strict"});
+    a.checks.strain_limit = numberOr(cm, "strain_limit", a.checks.strain_limit, kPositive);
+    if (const Tree* b = cm.get("strict")) a.checks.strict = boolean(*b, cm.at("strict"));
   }
 
   if (const Tree* n = m.get("integrator")) {

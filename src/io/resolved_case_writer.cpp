@@ -189,6 +189,8 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
                 (a.jacobian_update == AnalysisSpec::JacobianUpdate::Full ? "full" : "modified"));
   o.line(1, "continuation: {min_fraction: " + yamlDouble(a.continuation_min_fraction) +
                 ", max_steps: " + std::to_string(a.continuation_max_steps) + "}");
+  o.line(1, "checks: {strain_limit: " + yamlDouble(a.checks.strain_limit) +
+                ", strict: " + boolName(a.checks.strict) + "}");
 
   const RotorSpec& r = c.rotor;
   o.line(0, "rotor:");

@@ -13,6 +13,7 @@
 #include "rotorsim/simulation/rotor_analysis.hpp"
 #include "rotorsim/simulation/rotor_builder.hpp"
 #include "rotorsim/simulation/rotor_model.hpp"
+#include "rotorsim/simulation/strain_check.hpp"
 #include "rotorsim/solve/newton.hpp"
 #include "rotorsim/solve/sparse_linear_solver.hpp"
 #include "rotorsim/solve/steady_solver.hpp"
@@ -45,6 +46,7 @@ struct AnalysisSetup {
     no.max_iter = s.analysis.newton.max_iter;
     no.modified = false;
     newton = std::make_unique<NewtonSolver>(*rotor, *lin, no);
+    newton->setUnknownNames([r = rotor.get()](int i) { return r->unknownName(i); });
     modified = s.analysis.jacobian_update == AnalysisSpec::JacobianUpdate::Modified;
   }
   /// The integrator of the settings (analysis.integrator) for steps of dt: BDF2, (E)SDIRK or generalized-α
@@ -154,6 +156,31 @@ inline SteadyResult steadyStart(const AnalysisSpec& an, MultiBladeSystem& sys, R
   reason = cs.reason;
   st.reason = reason.c_str();
   return st;
+}
+
+/// The strain check's verdict (analysis.checks; docs/theory.md, Validity checks): `message` is empty when the
+/// worst strain is within the limit; `fail` when the run must fail: beyond the limit with strict checking, or
+/// at |γ| ≥ 1 whatever `strict` says (a 100% strain: the section has doubled or lost its length, no beam).
+struct StrainVerdict {
+  std::string message;
+  bool fail = false;
+};
+inline StrainVerdict strainVerdict(const StrainCheck& sc, const ChecksSpec& c) {
+  StrainVerdict v;
+  const StrainSample& w = sc.worst();
+  if (!w.valid || w.value <= c.strain_limit) return v;
+  v.fail = c.strict || !(w.value < StrainCheck::kMeaningless);
+  std::ostringstream s;
+  s.precision(4);
+  s << "strain check: " << StrainCheck::describe(w) << " exceeds analysis.checks.strain_limit "
+    << c.strain_limit << ": the answer is outside the small-strain beam theory (docs/theory.md, Validity "
+    << "checks)";
+  if (c.strict)
+    s << " (analysis.checks.strict)";
+  else if (v.fail)
+    s << "; a strain of 100% or more is no beam at all: failed whatever analysis.checks.strict says";
+  v.message = s.str();
+  return v;
 }
 
 /// What an observer sees after a revolution or a trim iteration of a periodic march.

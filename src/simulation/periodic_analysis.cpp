@@ -249,6 +249,8 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
       reason = std::string("steady start failed: ") + steady.reason;
     }
   }
+  StrainCheck strain;  // the steady start and the output revolution (docs/theory.md, Validity checks)
+  if (!failed) strain.check(sys, 0.0, x);
 
   const std::unique_ptr<TimeIntegrator> integ = su.makeIntegrator(an);
   RotorMarch march(sys, *integ, aero, S);
@@ -349,6 +351,7 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
           [&](long n, double t, const Eigen::VectorXd& xs, const Eigen::VectorXd& xd) {
             const bool row = (n - first) % every == 0 || n - first == S;
             sampler.sample(sys, t, xs, xd, row);
+            strain.check(sys, t, xs);
             for (int m = 0; m < nb; ++m)
               coll.add("beta_deg", m + 1, sys.blade(m).bladeAzimuth(t),
                        bladeFlapping(sys.blade(m), sys.part(xs, m)) / kDeg);
@@ -428,6 +431,14 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
       reason = e.what();
     }
     ps_floquet.floquet_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tf).count();
+  }
+  if (const StrainVerdict v = strainVerdict(strain, an.checks); !v.message.empty()) {
+    if (v.fail && !failed) {
+      failed = true;
+      reason = v.message;
+    } else {
+      res.warnings.push_back(v.message);
+    }
   }
   const MarchStatistics& st = march.statistics();
   res.ok = !failed;

@@ -143,6 +143,9 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
   Eigen::VectorXd x = sys.undeformedState(0.0, false);
   const std::unique_ptr<TimeIntegrator> integ = su.makeIntegrator(an);
   RotorMarch march(sys, *integ, aero, 0);
+  StrainCheck strain;  // every accepted solution (docs/theory.md, Validity checks)
+  const ChecksSpec& checks = an.checks;
+  bool strain_stop = false;
   try {
     if (!transient || an.initial_state == AnalysisSpec::InitialState::Steady) {
       const SteadyResult steady = steadyStart(an, sys, aero, *su.newton, x, coupled_reason);
@@ -157,6 +160,7 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
              FailureLocation{0, 0.0, steady.residual});
     }
     if (res.ok) {
+      strain.check(sys, 0.0, x);
       if (aero) aero->computeLoads(0.0, x, true);
       sampler.sample(sys, 0.0, x, zero);
     }
@@ -176,21 +180,30 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
         for (ChannelTable& t : res.channels.tables()) t.dropRows();
       return go_on;
     };
-    if (res.ok && transient) {
+    if (res.ok && transient && strainVerdict(strain, checks).fail)
+      strain_stop = true;  // the steady start already fails the check: no march
+    if (res.ok && transient && !strain_stop) {
       march.start(x);
       bool stopped = false;
       const bool done = march.advance(
           nsteps,
           [&](long n, double t, const Eigen::VectorXd& xs, const Eigen::VectorXd& xd) {
             if (n % every == 0 || n == nsteps) sampler.sample(sys, t, xs, xd);
-            if (!progress(n, t, xs, xd)) {
+            const double eps = strain.check(sys, t, xs);
+            if (eps > checks.strain_limit && (checks.strict || !(eps < StrainCheck::kMeaningless))) {
+              strain_stop = true;
+              march.requestStop();
+            }
+            if (!strain_stop && !progress(n, t, xs, xd)) {
               stopped = true;
               march.requestStop();
             }
           },
           every);
       AnalysisSetup::marchStatistics(march, st);
-      if (stopped) {
+      if (strain_stop) {
+        // reported below
+      } else if (stopped) {
         fail(res, "stopped by the observer at step " + std::to_string(march.step()));
       } else if (!done) {
         const Bdf2Result& f = march.failure();
@@ -203,6 +216,14 @@ AnalysisResult staticOrTransient(const RotorModel& model, const AnalysisSettings
     }
   } catch (const NonFiniteOutput& e) {
     fail(res, e.what());
+  }
+  if (const StrainVerdict v = strainVerdict(strain, checks); !v.message.empty()) {
+    if (v.fail && res.ok) {
+      const double tw = strain.worst().time_s;
+      fail(res, v.message, FailureLocation{static_cast<long>(std::llround(tw / an.dt_s)), tw, 0.0});
+    } else {
+      res.warnings.push_back(v.message);
+    }
   }
   su.fillStatistics(st, "transient; the steady solve uses full Newton");
   st.output_rows = sampler.rows();
@@ -236,6 +257,7 @@ ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double
   no.tol = s.analysis.newton.tol;
   no.max_iter = s.analysis.newton.max_iter;
   NewtonSolver newton(sys, *lin, no);
+  newton.setUnknownNames([&sys](int i) { return sys.unknownName(i); });
   mr.x = sys.undeformedState(0.0, true);
   SteadyOptions so;
   so.min_fraction = s.analysis.continuation_min_fraction;
@@ -244,6 +266,15 @@ ModalRun modalAtOmega(const RotorModel& model, const AnalysisSettings& s, double
   if (!st.converged) {
     mr.reason = "steady solve at omega = " + std::to_string(omega) + " rad/s failed: " + st.reason;
     return mr;
+  }
+  StrainCheck strain;  // the steady state the modes are taken about
+  strain.check(*rotor, 0.0, mr.x);
+  if (const StrainVerdict v = strainVerdict(strain, s.analysis.checks); !v.message.empty()) {
+    if (v.fail) {
+      mr.reason = "steady solve at omega = " + std::to_string(omega) + " rad/s: " + v.message;
+      return mr;
+    }
+    mr.warnings.push_back("omega = " + std::to_string(omega) + " rad/s: " + v.message);
   }
   ModalOptions mo;
   mo.count = max_modes;

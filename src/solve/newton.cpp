@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace rotorsim {
 
@@ -9,6 +10,23 @@ namespace {
 double now() {
   using clk = std::chrono::steady_clock;
   return std::chrono::duration<double>(clk::now().time_since_epoch()).count();
+}
+/// A scale s is usable when s and 1/s are finite and non-zero: then ‖F/s‖ can neither overflow the scale
+/// away (s = inf gives F/s = 0 for every finite F) nor divide by zero.
+bool usableScale(double s) {
+  const double inv = 1.0 / s;
+  return std::isfinite(s) && s > 0.0 && std::isfinite(inv) && inv > 0.0;
+}
+/// First index of a non-finite entry (−1 if none).
+int firstNonFinite(const double* v, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
+  return -1;
+}
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
 }
 }  // namespace
 
@@ -18,9 +36,30 @@ NewtonSolver::NewtonSolver(DaeSystem& sys, SparseLinearSolver& lin, NewtonOption
   r_.setZero(n);
   dx_.setZero(n);
   xdot_.setZero(n);
-  inv_row_ = sys_.rowScale().cwiseInverse();
+  const Eigen::VectorXd& rs = sys_.rowScale();
+  inv_row_.setZero(n);
+  for (int i = 0; i < n; ++i) {
+    if (!usableScale(rs(i))) {
+      if (bad_scale_ < 0) bad_scale_ = i;
+      continue;  // inv_row_ stays 0; solve() refuses to run
+    }
+    inv_row_(i) = 1.0 / rs(i);
+  }
   history_.reserve(static_cast<std::size_t>(opt_.max_iter) + 2);
   lin_.analyze(sys_.jacobian());
+}
+
+std::string NewtonSolver::unknownName(int i) const {
+  if (names_) return names_(i);
+  return "unknown #" + std::to_string(i);
+}
+
+NewtonResult& NewtonSolver::failValidity(NewtonResult& res, int index, const std::string& what) {
+  message_ = what;  // allocates, but only on failure
+  res.reason = message_.c_str();
+  res.bad_index = index;
+  res.converged = false;
+  return res;
 }
 
 double NewtonSolver::scaledNorm(const Eigen::VectorXd& r) const {
@@ -37,6 +76,13 @@ NewtonResult NewtonSolver::solve(double t, Eigen::VectorXd& x, double c, const E
   if (history_.capacity() < static_cast<std::size_t>(opt_.max_iter) + 2)
     history_.reserve(static_cast<std::size_t>(opt_.max_iter) + 2);  // only if max_iter was raised
   history_.clear();
+  if (bad_scale_ >= 0)
+    return failValidity(res, bad_scale_,
+                        "the residual scale of row " + std::to_string(bad_scale_) + " (" +
+                            unknownName(bad_scale_) + ") is " + shortNumber(sys_.rowScale()(bad_scale_)) +
+                            ": not a finite, positive, invertible number, so convergence cannot be judged");
+  if (const int k = firstNonFinite(x.data(), x.size()); k >= 0)
+    return failValidity(res, k, "the start state is not finite at " + unknownName(k));
   if (have_factor_ && c != factor_c_) have_factor_ = false;
   double prev = 0.0;
   for (int it = 0;; ++it) {
@@ -50,8 +96,11 @@ NewtonResult NewtonSolver::solve(double t, Eigen::VectorXd& x, double c, const E
     res.residual = nrm;
     res.iterations = it;
     if (!std::isfinite(nrm)) {
-      res.reason = "residual is not finite";
-      return res;
+      const int k = firstNonFinite(r_.data(), r_.size());
+      if (k < 0) return failValidity(res, -1, "the scaled residual overflows");
+      return failValidity(res, k,
+                          "residual is not finite: row " + std::to_string(k) + " (the equation of " +
+                              unknownName(k) + ") is " + shortNumber(r_(k)));
     }
     if (nrm <= opt_.tol) {
       res.converged = true;
@@ -73,8 +122,22 @@ NewtonResult NewtonSolver::solve(double t, Eigen::VectorXd& x, double c, const E
       timings_.assembly_s += now() - ta;
     }
     if (refactor) {
+      const BlockSparseMatrix& J = sys_.jacobian();
+      const std::vector<double>& v = J.values();
+      if (const int e = firstNonFinite(v.data(), static_cast<Eigen::Index>(v.size())); e >= 0) {
+        // the column of entry e: col_ptr[j] <= e < col_ptr[j + 1]
+        const std::vector<int>& cp = J.colPtr();
+        int col = 0;
+        while (col + 1 < static_cast<int>(cp.size()) && cp[static_cast<std::size_t>(col) + 1] <= e) ++col;
+        const int row = J.rowIdx()[static_cast<std::size_t>(e)];
+        have_factor_ = false;
+        return failValidity(res, col,
+                            "Jacobian entry is not finite: d(row " + std::to_string(row) +
+                                ", the equation of " + unknownName(row) + ")/d(" + unknownName(col) +
+                                ") = " + shortNumber(v[static_cast<std::size_t>(e)]));
+      }
       const double tf = now();
-      if (!lin_.factor(sys_.jacobian())) {
+      if (!lin_.factor(J)) {
         res.reason = "singular Jacobian";
         return res;
       }
@@ -89,6 +152,8 @@ NewtonResult NewtonSolver::solve(double t, Eigen::VectorXd& x, double c, const E
       return res;
     }
     timings_.solve_s += now() - ts;
+    if (const int k = firstNonFinite(dx_.data(), dx_.size()); k >= 0)
+      return failValidity(res, k, "Newton increment is not finite at " + unknownName(k));
     x -= dx_;
     prev = nrm;
   }

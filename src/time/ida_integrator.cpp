@@ -251,6 +251,20 @@ struct IdaStepper::Impl {
           "or of the system's size)";
       return false;
     }
+    // An infinite scale would make every error test and residual norm pass (atol = inf, F/inf = 0).
+    for (int i = 0; i < n; ++i) {
+      const double rs = sys.rowScale()(i), cs = sys.colScale()(i);
+      if (!(std::isfinite(rs) && rs > 0.0 && std::isfinite(1.0 / rs) && std::isfinite(cs) && cs > 0.0 &&
+            std::isfinite(opt.atol * cs))) {
+        setup_error = "IDA: the scale of unknown #" + std::to_string(i) +
+                      " is not a finite positive number, so the error test cannot be judged";
+        return false;
+      }
+    }
+    if (!x0.allFinite() || (xd0.size() == n && !xd0.allFinite())) {
+      setup_error = "IDA: the start state is not finite";
+      return false;
+    }
     t = t0;
     x = x0;
     xprev = x0;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "rotorsim/trim/harmonic_analysis.hpp"
 
@@ -62,7 +63,21 @@ void RotorMarch::start(const Eigen::VectorXd& x0) {
   x_ = x0;
   x_prev_ = x0;
   xdot_ = Eigen::VectorXd::Zero(x0.size());  // a steady state (or the undeformed rotor at rest in frame a)
-  if (aero_) aero_->computeLoads(0.0, x_);
+  if (aero_) aero_->computeLoadsWithInflowGain(0.0, x_);
+}
+
+bool StepAlternation::add(double v) {
+  const double d = v - last_;
+  const bool have = n_ >= 2;
+  last_ = v;
+  if (n_ < 2) ++n_;
+  if (have && d * d_ < 0.0 && std::abs(d) > floor_rel * std::abs(v) + floor_abs &&
+      std::abs(d) >= ratio * std::abs(d_))
+    ++count_;
+  else
+    count_ = 0;
+  if (n_ >= 2) d_ = d;
+  return count_ >= steps;
 }
 
 bool RotorMarch::advance(long steps, const StepObserver& observe, int record_every) {
@@ -78,6 +93,15 @@ bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, 
   const int nb = sys_.blades();
   const IntegratorStatistics st0 = integ_.statistics();
   bool ok = true;
+  StepAlternation alternation;  // C_T of the converged steps (the loose coupling's divergence detector)
+  auto invalid = [&](long n, double t, const std::string& why) {
+    last_ = Bdf2Result{};
+    last_.failed_step = n;
+    last_.failed_time = t;
+    last_.reason = why;
+    last_.steps = n - 1;
+    ok = false;
+  };
   for (long n = first + 1; n <= first + steps; ++n) {
     const double t = static_cast<double>(n) * dt_;
     integ_.predict(xp_);
@@ -89,6 +113,10 @@ bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, 
       aero_->computeLoads(t, xp_);
       stats_.inflow_s += seconds(t1 - t0);
       stats_.airloads_s += seconds(Clock::now() - t1);
+      if (const char* bad = aero_->invalidValue()) {
+        invalid(n, t, std::string(bad) + " (airloads at the predicted state of the step)");
+        break;
+      }
     }
     if (!integ_.step()) {
       const StepFailure& f = integ_.failure();
@@ -110,8 +138,21 @@ bool RotorMarch::run(long steps, const StepObserver& observe, int record_every, 
     if (aero_) {
       const auto t0 = Clock::now();
       const bool record = record_every > 0 && ((n - first) % record_every == 0 || n - first == steps);
-      aero_->computeLoads(t, x_, record);
+      aero_->computeLoadsWithInflowGain(t, x_, record);
       stats_.airloads_s += seconds(Clock::now() - t0);
+      if (const char* bad = aero_->invalidValue()) {
+        invalid(n, t, std::string(bad) + " (airloads of the converged step)");
+        break;
+      }
+      if (alternation.add(aero_->totals().CT)) {
+        char b[240];
+        std::snprintf(b, sizeof b,
+                      "the loosely coupled airloads and inflow diverge: C_T alternates from step to step "
+                      "without decaying for %d steps (C_T = %.6g); the march would settle on a wrong state",
+                      StepAlternation::steps, aero_->totals().CT);
+        invalid(n, t, b);
+        break;
+      }
     }
     if (collect) {
       psi_[k] = sys_.blade(0).azimuth(t);

@@ -277,6 +277,8 @@ void checkEcho(const CaseSpec& c) {
          a.jacobian_update == AnalysisSpec::JacobianUpdate::Full ? "full" : "modified");
   e.num("analysis.continuation.min_fraction", a.continuation_min_fraction);
   e.integer("analysis.continuation.max_steps", a.continuation_max_steps);
+  e.num("analysis.checks.strain_limit", a.checks.strain_limit);
+  e.boolean("analysis.checks.strict", a.checks.strict);
 
   const RotorSpec& r = c.rotor;
   e.integer("rotor.blades", r.blades);

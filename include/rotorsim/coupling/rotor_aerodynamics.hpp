@@ -47,7 +47,21 @@ public:
   /// Steady inflow for the last totals (momentum: Glauert; Drees; Pitt–Peters / Peters–He equilibrium).
   void updateInflow();
   /// Integrate the inflow states over dt with the last totals (dynamic inflow; quasi-steady models: steady).
+  /// Uniform momentum inflow: the update λ ← λ_m(C_T(λ)) is a fixed-point iteration of gain
+  /// G = (dλ_m/dC_T)(∂C_T/∂λ) (≈ −σa/(16λ) in hover); where it would not contract (G < −kExplicitGainLimit)
+  /// the update is one Newton step on λ − λ_m(C_T(λ)) = 0 instead: λ ← λ + (λ_m − λ)/(1 − G), with
+  /// ∂C_T/∂λ measured by computeLoadsWithInflowGain (docs/theory.md, "Validity checks").
   void advanceInflow(double dt);
+  /// computeLoads(t, X, record), first measuring ∂C_T/∂λ at X by a forward difference in the uniform inflow
+  /// (uniform inflow only; otherwise just computeLoads). The loads, totals and records left are those of
+  /// computeLoads(t, X, record), bit for bit.
+  void computeLoadsWithInflowGain(double t, const Eigen::VectorXd& X, bool record = false);
+  /// The gain G of the last uniform-inflow update (0 before any, or for other inflow models).
+  double inflowGain() const { return inflow_gain_; }
+  /// Below −kExplicitGainLimit the explicit update gives way to the Newton step (see advanceInflow).
+  static constexpr double kExplicitGainLimit = 0.8;
+  /// Null when the last airloads and the inflow state are finite, else what is not.
+  const char* invalidValue() const;
   /// The inflow model's input from the last totals.
   InflowInput inflowInput() const;
   /// Induced inflow ratio λ_i at (r̄, ψ), positive down through the disk.
@@ -70,6 +84,7 @@ public:
   struct State {
     std::shared_ptr<const InflowModel> inflow;
     RotorTotals totals;
+    double dCT_dlambda = 0.0;  // ∂C_T/∂λ of the last computeLoadsWithInflowGain
   };
   State saveState() const;
   void restoreState(const State& s);
@@ -97,6 +112,8 @@ private:
       quad_;  // by order  // element i, Gauss point g: about B1 by twist(r_g) − twist(r_i)
   AirfoilDistribution airfoils_;  // one station for a single airfoil
   std::shared_ptr<InflowModel> inflow_;
+  double dCT_dlambda_ = 0.0;  // measured at the last computeLoadsWithInflowGain (0: not measured)
+  double inflow_gain_ = 0.0;
 };
 
 struct CoupledSteadyResult {

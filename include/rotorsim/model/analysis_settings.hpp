@@ -73,6 +73,12 @@ struct TrimSpec {
   double perturbation_rad = 0.1 * 3.14159265358979323846 / 180.0;  // finite-difference step
 };
 
+/// analysis.checks: validity checks of the answer (docs/case-format.md, docs/theory.md "Validity checks").
+struct ChecksSpec {
+  double strain_limit = 0.05;  // largest |axial or shear strain| inside the small-strain theory
+  bool strict = false;         // beyond the limit: a failure (true) or a warning (false)
+};
+
 struct AnalysisSpec {
   enum class Type { Static, Transient, Modes, Periodic, Trim };
   // bdf2, ida; L-stable stiffly accurate (E)SDIRK of order 3 or 4 (time/sdirk_tableau.hpp); generalized-α;
@@ -99,6 +105,7 @@ struct AnalysisSpec {
   GeneralizedAlphaSpec generalized_alpha;
   int steps_per_rev = 0;  // periodic | trim: steps per revolution (from steps_per_rev or dt_s)
   PeriodicSpec periodic;
+  ChecksSpec checks;
 };
 
 /// The case-file name of an integrator (analysis.integrator).

@@ -4,6 +4,8 @@
 // or unsafe step is halved, an easy one (≤ 5 iterations) lets the next step double. The user never
 // chooses the steps.
 #pragma once
+#include <string>
+
 #include "rotorsim/solve/newton.hpp"
 
 namespace rotorsim {
@@ -20,7 +22,8 @@ struct SteadyResult {
   int newton_iterations = 0;  // total, accepted and rejected
   double lambda = 0.0;        // reached
   double residual = 0.0;
-  const char* reason = "";
+  std::string
+      reason;  // why it failed, with the last Newton failure (which row or unknown, which load fraction)
   std::vector<double> last_history;  // scaled residuals of the final Newton solve
 };
 

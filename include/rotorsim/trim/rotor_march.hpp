@@ -54,6 +54,22 @@ struct MarchStatistics {
   double airloads_s = 0, inflow_s = 0;  // wall time in the airloads and the inflow update
 };
 
+/// Divergence detector of a loose coupling: a sequence (C_T of the converged steps) whose step-to-step change
+/// alternates in sign without decaying (|d_n| ≥ ratio |d_{n−1}|, above a floor) for `steps` steps in a row.
+/// No physical response of a march that resolves it oscillates at the step period 2Δt (BDF2 damps it
+/// strongly): it is a fixed-point iteration with gain ≤ −1, or its limit cycle.
+class StepAlternation {
+public:
+  static constexpr int steps = 12;
+  static constexpr double ratio = 0.98, floor_rel = 1e-7, floor_abs = 1e-12;
+  /// Add the next value; true once the sequence diverges as above.
+  bool add(double v);
+
+private:
+  double last_ = 0.0, d_ = 0.0;
+  int n_ = 0, count_ = 0;
+};
+
 class RotorMarch {
 public:
   /// BDF2 (time/bdf2.hpp) with `newton`; `aero` may be null (vacuum). `modified`: modified Newton.
