@@ -41,7 +41,7 @@ double StrainCheck::check(const MultiBladeSystem& sys, double t, const Eigen::Ve
 std::string StrainCheck::describe(const StrainSample& s) {
   static const char* kind[3] = {"axial strain gamma11", "shear strain 2 gamma12", "shear strain 2 gamma13"};
   char b[200];
-  std::snprintf(b, sizeof b, "%s = %.4g at blade %d, element %d (r = %.6g m), t = %.6g s", kind[s.component],
+  std::snprintf(b, sizeof b, "%s = %.6g at blade %d, element %d (r = %.6g m), t = %.6g s", kind[s.component],
                 s.signed_value, s.blade, s.element, s.r_m, s.time_s);
   return b;
 }

@@ -112,7 +112,7 @@ TEST_CASE("Huge loads fail the solve with the row that overflowed (issue 13: 1e1
     CHECK_FALSE(r.ok);
     CHECK_THAT(r.reason, Contains("steady solve failed"));
     CHECK_THAT(r.reason, Contains("not finite"));
-    CHECK_THAT(r.reason, Contains("element "));  // the row or unknown, by name
+    CHECK_THAT(r.reason, Contains("(the equation of blade 1 "));  // the row, by name
     REQUIRE(r.failure.has_value());
     CHECK(r.failure->step == 0);
   }
@@ -185,8 +185,10 @@ TEST_CASE("Strain check: spin 1e5 rad/s on the elastica case fails (issue 13: ro
   // solution folds back through the axis (docs/theory.md): root strain 1/cos(kL) - 1 = -2.0.
   const AnalysisResult r = runCase("static_tip_load_elastica.yaml", {"rotor.omega_rad_s=1e5"});
   CHECK_FALSE(r.ok);
-  CHECK_THAT(r.reason, Contains("strain check: axial strain gamma11 = 2"));
-  CHECK_THAT(r.reason, Contains("element 1 "));
+  // element 1's centre x = L/80: cos(kx)/cos(kL) − 1 = −1.99926 (k = √10 /m)
+  CHECK_THAT(r.reason, Contains("strain check: axial strain gamma11 = -1.9992"));
+  CHECK_THAT(r.reason, Contains("element 1 (r = 0.0125 m)"));
+  CHECK_THAT(r.reason, Contains("100% or more"));
 }
 
 TEST_CASE("StepAlternation: flags a non-decaying step-to-step oscillation, not a decaying one", "[unit]") {
