@@ -185,8 +185,9 @@ TEST_CASE("Strain check: spin 1e5 rad/s on the elastica case fails (issue 13: ro
   // solution folds back through the axis (docs/theory.md): root strain 1/cos(kL) - 1 = -2.0.
   const AnalysisResult r = runCase("static_tip_load_elastica.yaml", {"rotor.omega_rad_s=1e5"});
   CHECK_FALSE(r.ok);
-  // element 1's centre x = L/80: cos(kx)/cos(kL) − 1 = −1.99926 (k = √10 /m)
-  CHECK_THAT(r.reason, Contains("strain check: axial strain gamma11 = -1.9992"));
+  // element 1's centre x = L/80: cos(kx)/cos(kL) − 1 = −1.99926 (k = √10 /m; the closed-form comparison is in
+  // tests/verification/test_strain_limit.cpp)
+  CHECK_THAT(r.reason, Contains("strain check: axial strain gamma11 = -1.99"));
   CHECK_THAT(r.reason, Contains("element 1 (r = 0.0125 m)"));
   CHECK_THAT(r.reason, Contains("100% or more"));
 }

@@ -1,10 +1,10 @@
-// The strain check against a closed form: a uniform linear-elastic bar (EA, μ, L) spinning at Ω about its root
-// carries the centrifugal load on its deformed position, F' = −μΩ²(x + u), u' = F/EA, F(L) = 0, u(0) = 0:
-// with k² = μΩ²/EA, x + u = sin(kx)/(k cos kL) and γ11(x) = F/EA = cos(kx)/cos(kL) − 1. It diverges at
-// kL = π/2 (Ω_d = (π/2L)√(EA/μ)); beyond, the static solution folds back through the axis (kL ∈ (π/2, π):
+// The strain check against a closed form: a uniform linear-elastic bar (EA, μ, L) spinning at Ω about its
+// root carries the centrifugal load on its deformed position, F' = −μΩ²(x + u), u' = F/EA, F(L) = 0, u(0) =
+// 0: with k² = μΩ²/EA, x + u = sin(kx)/(k cos kL) and γ11(x) = F/EA = cos(kx)/cos(kL) − 1. It diverges at kL
+// = π/2 (Ω_d = (π/2L)√(EA/μ)); beyond, the static solution folds back through the axis (kL ∈ (π/2, π):
 // compression). The elastica case's bar (EA = 1e9 N, μ = 1 kg/m, L = 1 m, 40 elements) at kL = 1 and at the
-// issue's Ω = 1e5 rad/s (kL = √10). The strain check reports the element centre x_c = L/80 of element 1;
-// tolerance 1e-4 relative (second-order elements' error (kh)²/12 ≈ 5e-5, 6 printed digits).
+// issue's Ω = 1e5 rad/s (kL = √10). The strain check reports the element centre x_c = L/80 of element 1.
+// Tolerance: the mesh's relative error (kh)²/12 (h = L/40: 5e-5 at kL = 1, 5e-4 at kL = √10), times 2.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -19,7 +19,8 @@ namespace {
 AnalysisResult spinElastica(double omega, const std::string& checks) {
   std::vector<std::string> sets{"rotor.omega_rad_s=" + std::to_string(omega), "loads=[]"};
   if (!checks.empty()) sets.push_back("analysis.checks=" + checks);
-  const CaseSpec spec = readCase(std::string(ROTORSIM_SOURCE_DIR) + "/cases/static_tip_load_elastica.yaml", sets);
+  const CaseSpec spec =
+      readCase(std::string(ROTORSIM_SOURCE_DIR) + "/cases/static_tip_load_elastica.yaml", sets);
   RotorModel model = RotorModel::fromCase(spec);
   model.resolve();
   AnalysisSettings s = AnalysisSettings::fromCase(spec);
@@ -35,7 +36,8 @@ double reported(const std::string& msg) {
 
 }  // namespace
 
-TEST_CASE("Strain check: a spinning bar's root strain is the closed form cos(kx)/cos(kL) - 1", "[verification]") {
+TEST_CASE("Strain check: a spinning bar's root strain is the closed form cos(kx)/cos(kL) - 1",
+          "[verification]") {
   const double EA = 1e9, mu = 1.0, L = 1.0, xc = L / 80.0;
   {  // kL = 1: γ(x_c) = 0.85069, a warning (below 100%)
     const double omega = std::sqrt(EA / mu) / L, k = 1.0 / L;
@@ -53,7 +55,7 @@ TEST_CASE("Strain check: a spinning bar's root strain is the closed form cos(kx)
     const double omega = 1e5, k = omega * std::sqrt(mu / EA);
     const AnalysisResult r = spinElastica(omega, "");
     CHECK_FALSE(r.ok);
-    CHECK(reported(r.reason) == Approx(std::cos(k * xc) / std::cos(k * L) - 1.0).epsilon(1e-4));
+    CHECK(reported(r.reason) == Approx(std::cos(k * xc) / std::cos(k * L) - 1.0).epsilon(1e-3));
   }
   {  // kL = 0.1: γ = 5.0e-3, within the default limit: no warning
     const AnalysisResult r = spinElastica(0.1 * std::sqrt(EA / mu) / L, "");
