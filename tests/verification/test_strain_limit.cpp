@@ -4,7 +4,8 @@
 // = π/2 (Ω_d = (π/2L)√(EA/μ)); beyond, the static solution folds back through the axis (kL ∈ (π/2, π):
 // compression). The elastica case's bar (EA = 1e9 N, μ = 1 kg/m, L = 1 m, 40 elements) at kL = 1 and at the
 // issue's Ω = 1e5 rad/s (kL = √10). The strain check reports the element centre x_c = L/80 of element 1.
-// Tolerance: the mesh's relative error (kh)²/12 (h = L/40: 5e-5 at kL = 1, 5e-4 at kL = √10), times 2.
+// The error converges as h² (kL = 1, relative: 1.4e-3, 3.5e-4, 8.7e-5, 2.2e-5 at 20, 40, 80, 160 elements):
+// 1e-3 at the case's 40 elements, and the error at 80 elements a quarter of that at 40 (±15%).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -16,8 +17,9 @@ using namespace rotorsim;
 
 namespace {
 
-AnalysisResult spinElastica(double omega, const std::string& checks) {
-  std::vector<std::string> sets{"rotor.omega_rad_s=" + std::to_string(omega), "loads=[]"};
+AnalysisResult spinElastica(double omega, const std::string& checks, int elements = 40) {
+  std::vector<std::string> sets{"rotor.omega_rad_s=" + std::to_string(omega), "loads=[]",
+                                "rotor.blade.elements=" + std::to_string(elements)};
   if (!checks.empty()) sets.push_back("analysis.checks=" + checks);
   const CaseSpec spec =
       readCase(std::string(ROTORSIM_SOURCE_DIR) + "/cases/static_tip_load_elastica.yaml", sets);
@@ -44,8 +46,15 @@ TEST_CASE("Strain check: a spinning bar's root strain is the closed form cos(kx)
     const AnalysisResult r = spinElastica(omega, "");
     REQUIRE(r.ok);
     REQUIRE(r.warnings.size() == 1);
-    CHECK(reported(r.warnings[0]) == Approx(std::cos(k * xc) / std::cos(k * L) - 1.0).epsilon(1e-4));
+    const double exact40 = std::cos(k * xc) / std::cos(k * L) - 1.0;
+    const double e40 = reported(r.warnings[0]) - exact40;
+    CHECK(std::abs(e40) <= 1e-3 * exact40);
     CHECK(r.warnings[0].find("element 1 (r = 0.0125 m)") != std::string::npos);
+    // the convergence study: halving h divides the error by 4
+    const AnalysisResult r80 = spinElastica(omega, "", 80);
+    REQUIRE(r80.warnings.size() == 1);
+    const double e80 = reported(r80.warnings[0]) - (std::cos(k * xc / 2) / std::cos(k * L) - 1.0);
+    CHECK(e40 / e80 == Approx(4.0).epsilon(0.15));
     // strict: the same answer fails
     const AnalysisResult rs = spinElastica(omega, "{strict: true}");
     CHECK_FALSE(rs.ok);
