@@ -6,7 +6,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/core/text.hpp"
 #include "rotorsim/io/csv_table.hpp"
 
 namespace rotorsim {
@@ -119,18 +119,20 @@ private:
   }
 
   void readLines() {
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) fail(0, 0, "", "cannot open the C81 file", "an existing, readable C81 airfoil table");
-    std::string s;
-    while (std::getline(in, s)) {
-      if (!s.empty() && s.back() == '\r') s.pop_back();
+    // Size limit, binary bytes and line ends (CR, CRLF) as every table file (io/csv_table.hpp).
+    const std::string text = readTableText(file_, "C81 file");
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+      const std::size_t nl = text.find('\n', pos);
+      std::string s = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+      pos = nl == std::string::npos ? text.size() : nl + 1;
       const std::size_t tab = s.find('\t');
       if (tab != std::string::npos)
         fail(static_cast<int>(lines_.size()) + 1, static_cast<int>(tab) + 1, "",
              "tab character: C81 fields are fixed-width columns", "spaces, never tabs");
       lines_.push_back(std::move(s));
     }
-    if (lines_.empty()) fail(0, 0, "", "the C81 file is empty", "a title and six counts in the first record");
+    if (lines_.empty()) fail(1, 1, "", "the C81 file is empty", "a title and six counts in the first record");
   }
 
   // Characters [col0, col0 + n) of line (0-based), padded with blanks past its end.
@@ -154,7 +156,7 @@ private:
       if (!blank(field(line, s))) ++n;
     return n;
   }
-  static std::string quoted(std::string_view s) { return "'" + trimmed(s) + "'"; }
+  static std::string quoted(std::string_view s) { return quoteText(trimmed(s)); }
 
   void readHeader() {
     const std::string& h = lines_[0];
@@ -171,7 +173,7 @@ private:
       int v = 0;
       const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
       if (r.ec != std::errc() || r.ptr != f.data() + f.size())
-        fail(1, col, key, what + " is not an integer: '" + f + "'", expected);
+        fail(1, col, key, what + " is not an integer: " + quoteText(f), expected);
       if (v < kMinCounts[i])
         fail(1, col, key, what + " is " + std::to_string(v), "at least " + std::to_string(kMinCounts[i]));
       count_[i] = v;
@@ -341,7 +343,8 @@ AirfoilTable readCsvPolar(const std::string& path) {
   const char* const allowed[] = {"alpha_deg", "cl", "cd", "cm", "mach"};
   for (std::size_t j = 0; j < t.columns.size(); ++j)
     if (std::find(std::begin(allowed), std::end(allowed), t.columns[j]) == std::end(allowed))
-      fail(t.header_line, t.column_cols[j], t.columns[j], "unknown column '" + t.columns[j] + "'", expected);
+      fail(t.header_line, t.column_cols[j], t.columns[j], "unknown column " + quoteText(t.columns[j]),
+           expected);
   for (const char* req : {"alpha_deg", "cl", "cd", "cm"})
     if (t.column(req) < 0) fail(t.header_line, 1, req, std::string("missing column '") + req + "'", expected);
   const std::size_t ia = static_cast<std::size_t>(t.column("alpha_deg"));

@@ -5,7 +5,6 @@
 #include "rotorsim/io/case_reader.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include "case_reader_detail.hpp"
 #include "rotorsim/core/text.hpp"
@@ -16,19 +15,24 @@ CaseSpec Reader::resolve(const Tree& root) {
   CaseSpec c;
   c.file = file_;
   if (root.kind == Tree::Kind::Null)
-    fail(Pos{}, "", "the case file is empty", "a mapping with schema_version, analysis and rotor");
+    fail(Pos{1, 1, false}, "", "the case file is empty", "a mapping with schema_version, analysis and rotor");
   const MapView top =
       map(root, "", {"schema_version", "name", "analysis", "rotor", "loads", "output", "flight", "trim"});
   const Tree& sv = top.need("schema_version", "schema_version: 1");
   c.schema_version = static_cast<int>(integer(sv, "schema_version"));
   if (c.schema_version != 1)
-    fail(sv, "schema_version", "schema_version " + sv.text + " is not supported by this version", "1");
+    fail(sv, "schema_version", "schema_version " + quoteText(sv.text) + " is not supported by this version",
+         "1");
 
   if (const Tree* n = top.get("name")) {
     c.name = trim(string(*n, "name", "a non-empty name without '/'"));
-    if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name == "." || c.name == "..")
-      fail(*n, "name", "not a usable name: '" + n->text + "' (it is also the default output folder)",
-           "a non-empty name without '/' or '\\'");
+    const bool control = std::any_of(c.name.begin(), c.name.end(), [](char ch) {
+      return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f;
+    });
+    if (c.name.empty() || control || c.name.find_first_of("/\\") != std::string::npos || c.name == "." ||
+        c.name == "..")
+      fail(*n, "name", "not a usable name: " + quoteText(n->text) + " (it is also the default output folder)",
+           "a non-empty name without '/', '\\' or control characters");
   } else {
     c.name = fs::path(file_).stem().string();
   }
@@ -46,6 +50,7 @@ CaseSpec Reader::resolve(const Tree& root) {
   if (const Tree* n = top.get("loads")) readLoads(*n, "loads", beam, c);
   readOutput(top, beam, c);
   resolveIntegrator(c.analysis, c.rotor.aero.enabled);
+  checkLimits(root, c);
   return c;
 }
 
@@ -78,10 +83,12 @@ CaseSpec readCase(const std::string& path, const std::vector<std::string>& set_o
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(path, 0, 0, "", "cannot open the case file for reading", "a readable YAML case file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read at most one byte past the limit: parseYaml reports the size, and a huge file is never loaded.
+  std::string text(kMaxCaseBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   Reader reader(path, baseDir(path));
-  return readParsed(reader, path, ss.str(), set_overrides);
+  return readParsed(reader, path, text, set_overrides);
 }
 
 CaseSpec readCaseText(const std::string& yaml_text, const std::string& file,

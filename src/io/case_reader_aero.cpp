@@ -41,11 +41,12 @@ void Reader::readAero(const MapView& m, RotorSpec& r) const {
       } else if (const Tree* cn = fm.get("c81")) {
         st.airfoil = AeroSpec::Airfoil::C81;
         st.file = resolveFile(*cn, fm.at("c81"), "a C81 airfoil table");
-        st.table = readC81(st.file).data();  // read and validated here: errors name the file, line and field
+        // Read and validated here: errors name the file, line and field, and the key that named it.
+        st.table = inTable(*cn, fm.at("c81"), [&] { return readC81(st.file).data(); });
       } else if (const Tree* cs = fm.get("csv")) {
         st.airfoil = AeroSpec::Airfoil::Csv;
         st.file = resolveFile(*cs, fm.at("csv"), "a CSV polar (alpha_deg, cl, cd, cm)");
-        st.table = readCsvPolar(st.file).data();
+        st.table = inTable(*cs, fm.at("csv"), [&] { return readCsvPolar(st.file).data(); });
       } else {
         fail(af, ap, "no airfoil given", "one of linear, c81, csv");
       }
@@ -84,6 +85,35 @@ void Reader::readAero(const MapView& m, RotorSpec& r) const {
     }
     a.ac_offset_m = numberOr(am, "aero_centre_offset_m", 0.0);
     a.root_cutout_m = numberOr(am, "root_cutout_m", beam_root, kNonNegative);
+    // The aerodynamic span lies on the blade: a cutout at or past the tip leaves no lifting line (the run
+    // would write empty airloads), a station past the tip describes no blade.
+    const double tip = r.blade.root_radius_m + r.blade.length_m;
+    const std::string span = "[" + fmt(beam_root) + ", " + fmt(tip) + ") (the blade, from the rotation axis)";
+    if (a.root_cutout_m >= tip)
+      fail(*am.get("root_cutout_m"), am.at("root_cutout_m"),
+           "out of range: the root cutout " + fmt(a.root_cutout_m) + " m is at or beyond the tip (" +
+               fmt(tip) + " m)",
+           "root_cutout_m in " + span);
+    const double tol = kPositionTol * std::max(1.0, tip);
+    const auto onBlade = [&](double rr, const Tree& node, const std::string& path) {
+      if (rr < -tol || rr > tip + tol)
+        fail(node, path, "out of range: station r_m = " + fmt(rr) + " is off the blade",
+             "r_m in [0, " + fmt(tip) + "] (from the rotation axis to the tip)");
+    };
+    if (ch.kind == Tree::Kind::Seq) {
+      if (ch.items.size() > kMaxStations)
+        fail(ch, am.at("chord_m"), "out of range: " + std::to_string(ch.items.size()) + " stations",
+             "at most " + std::to_string(kMaxStations) + " stations");
+      for (std::size_t i = 0; i < ch.items.size(); ++i)
+        onBlade(a.chord_m[i].first, *ch.items[i].find("r_m"), indexed(am.at("chord_m"), i) + ".r_m");
+    }
+    if (many) {
+      if (many->items.size() > kMaxStations)
+        fail(*many, am.at("airfoils"), "out of range: " + std::to_string(many->items.size()) + " stations",
+             "at most " + std::to_string(kMaxStations) + " stations");
+      for (std::size_t i = 0; i < many->items.size(); ++i)
+        onBlade(a.stations[i].r_m, *many->items[i].find("r_m"), indexed(am.at("airfoils"), i) + ".r_m");
+    }
     a.tip_loss = choiceOr(am, "tip_loss", {"prandtl", "none"}, "none") == "prandtl";
     if (const Tree* pr = am.get("pitch_rate_terms"))
       a.pitch_rate_terms = boolean(*pr, am.at("pitch_rate_terms"));
@@ -105,8 +135,14 @@ void Reader::readInflow(const MapView& m, RotorSpec& r) const {
                      : model == "drees"       ? M::Drees
                      : model == "pitt_peters" ? M::PittPeters
                                               : M::PetersHe;
-    if (auto h = optInteger(im, "harmonics", kAtLeast1)) r.inflow.harmonics = static_cast<int>(*h);
-    if (auto h = optInteger(im, "radial_shapes", kAtLeast1)) r.inflow.radial_shapes = static_cast<int>(*h);
+    const auto upTo = [](int limit) {
+      return ICheck{[limit](long long v) { return v >= 1 && v <= limit; },
+                    "an integer in [1, " + std::to_string(limit) + "]"};
+    };
+    if (auto h = optInteger(im, "harmonics", upTo(kMaxInflowHarmonics)))
+      r.inflow.harmonics = static_cast<int>(*h);
+    if (auto h = optInteger(im, "radial_shapes", upTo(kMaxRadialShapes)))
+      r.inflow.radial_shapes = static_cast<int>(*h);
   }
 }
 

@@ -13,6 +13,7 @@
 //   case_reader_output.cpp    output
 // The YAML tree itself, --set and suggestions: yaml_tree.hpp.
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <numbers>
@@ -33,7 +34,33 @@ namespace fs = std::filesystem;
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 inline constexpr double kRpmToRadS = 2.0 * std::numbers::pi / 60.0;
 inline constexpr double kRigidShear = kRigidShearStiffness;
-inline constexpr int kMaxElements = 100000;
+// Input limits (docs/case-format.md "Input limits"): far beyond what a real rotor analysis needs, they keep
+// a typo or a hostile file from asking for memory or time no run can have. The memory budget bounds the
+// estimate of case_reader_limits.cpp.
+inline constexpr int kMaxElements = 1000;           // rotor.blade.elements
+inline constexpr int kMaxOrder = 16;                // rotor.blade.order
+inline constexpr int kMaxBeamPoints = 4000;         // elements x order
+inline constexpr int kMaxBlades = 64;               // rotor.blades
+inline constexpr std::size_t kMaxStations = 10000;  // sections, twist, chord and airfoil stations
+inline constexpr int kMaxInflowHarmonics = 32;      // rotor.inflow.harmonics
+inline constexpr int kMaxRadialShapes = 32;         // rotor.inflow.radial_shapes
+inline constexpr int kMaxStepsPerRev = 100000;      // analysis.steps_per_rev (or 2 pi / (omega dt_s))
+inline constexpr double kMaxSteps = 1.0e8;          // transient time steps, t_end_s / dt_s
+inline constexpr double kMaxRevolutions = 10000;    // revolutions of a march
+inline constexpr long long kMaxModes = 1000;        // analysis.modes.count, analysis.floquet.modes
+inline constexpr long long kMaxAndersonMemory = 100;
+inline constexpr long long kMaxIterations = 10000;  // analysis.newton.max_iter, trim.max_iter
+inline constexpr long long kMaxContinuationSteps = 1000000;
+inline constexpr double kMemoryBudgetBytes = 8.0 * (1ull << 30);  // 8 GiB
+
+/// What a case will allocate, estimated from the resolved case before anything is built
+/// (case_reader_limits.cpp): the unknowns, the Jacobian's nonzeros, the dense matrix entries, and bytes.
+struct MemoryEstimate {
+  double unknowns = 0.0, jacobian_nonzeros = 0.0, dense_entries = 0.0, bytes = 0.0;
+};
+MemoryEstimate estimateMemory(const CaseSpec& c);
+/// Peters–He (or other model's) inflow states of rotor.inflow.
+double inflowStates(const InflowSpec& in);
 inline constexpr double kPositionTol =
     1.0e-9;  // relative (to max(1 m, tip radius)) tolerance on radial stations
 
@@ -94,7 +121,8 @@ public:
   [[noreturn]] void fail(const Pos& p, const std::string& key, const std::string& msg,
                          const std::string& expected = {}) const {
     if (p.from_set) throw InputError("--set", 0, 0, key, msg, expected);
-    throw InputError(file_, p.line, p.col, key, msg, expected);
+    // Every node has a position; 1:1 (the document) is the fallback so no message lacks LINE:COL.
+    throw InputError(file_, std::max(p.line, 1), std::max(p.col, 1), key, msg, expected);
   }
   [[noreturn]] void fail(const Tree& t, const std::string& key, const std::string& msg,
                          const std::string& expected = {}) const {
@@ -141,7 +169,22 @@ public:
   /// Resolves a file key relative to the case file's directory; a missing file is an error at the key.
   std::string resolveFile(const Tree& t, const std::string& path, const std::string& what) const;
 
-  /// Reads a CSV table named by the key `path`, with the allowed and required columns.
+  /// Runs `read`, which reads the table file named by the key `path` (node t). An InputError in that file
+  /// is rethrown at the same file, line and column with the case key as its key and the key's own position
+  /// in the message, so the user sees both the table's line and what named the table.
+  template <class F>
+  auto inTable(const Tree& t, const std::string& path, F&& read) const -> decltype(read()) {
+    try {
+      return read();
+    } catch (const InputError& e) {
+      if (e.file() == file_ || e.file() == "--set" || e.key() == path) throw;
+      throw tableError(e, t, path);
+    }
+  }
+  InputError tableError(const InputError& e, const Tree& t, const std::string& path) const;
+
+  /// Reads a CSV table named by the key `path`, with the allowed and required columns (call it inside
+  /// inTable).
   CsvTable table(const Tree& t, const std::string& path, const std::vector<std::string>& allowed,
                  const std::vector<std::string>& required) const;
 
@@ -150,6 +193,9 @@ public:
 
   // ------------------------------------------------------------------------------------ the case --
   CaseSpec resolve(const Tree& root);
+  /// The limits above on the resolved case, and the memory estimate against kMemoryBudgetBytes; errors at
+  /// the key of the count (case_reader_limits.cpp).
+  void checkLimits(const Tree& root, const CaseSpec& c) const;
 
 private:
   // The sections, in the order resolve() reads them.

@@ -63,7 +63,7 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
   const Tree& r_node = m.need("r_m", "r_m (m): the radial station, from the rotation axis");
   s.r_m = number(r_node, m.at("r_m"));
   if (!beam.contains(s.r_m))
-    fail(r_node, m.at("r_m"), "out of range: " + r_node.text, "r_m in " + beam.text());
+    fail(r_node, m.at("r_m"), "out of range: " + escapeText(r_node.text, 60), "r_m in " + beam.text());
 
   // Which forms are given; two forms of one kind is an error at the key that starts the second.
   const auto stiffness_form = [&](const std::string& k) -> std::string {
@@ -91,7 +91,7 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
         sfirst = key.name;
       } else if (sf != sform) {
         fail(key.pos, join(path, key.name),
-             "two stiffness forms given: '" + sfirst + "' and '" + key.name + "'", stiff_expected);
+             "two stiffness forms given: '" + sfirst + "' and " + quoteText(key.name), stiff_expected);
       }
     }
     if (!mf.empty()) {
@@ -99,8 +99,8 @@ SectionStation Reader::readStation(const Tree& t, const std::string& path, const
         mform = mf;
         mfirst = key.name;
       } else if (mf != mform) {
-        fail(key.pos, join(path, key.name), "two mass forms given: '" + mfirst + "' and '" + key.name + "'",
-             mass_expected);
+        fail(key.pos, join(path, key.name),
+             "two mass forms given: '" + mfirst + "' and " + quoteText(key.name), mass_expected);
       }
     }
   }
@@ -250,18 +250,19 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
   // The discretization: elements × order (structure/beam_element_basis.hpp); both have defaults
   // (model/blade.hpp, chosen by the work–precision measurement in docs/theory.md).
   if (const Tree* e = m.get("elements"))
-    b.elements = static_cast<int>(integer(
-        *e, m.at("elements"),
-        ICheck{[](long long v) { return v >= 1 && v <= kMaxElements; }, "an integer in [1, 100000]"}));
+    b.elements = static_cast<int>(integer(*e, m.at("elements"),
+                                          ICheck{[](long long v) { return v >= 1 && v <= kMaxElements; },
+                                                 "an integer in [1, " + std::to_string(kMaxElements) + "]"}));
   if (const Tree* o = m.get("order")) {
-    b.order = static_cast<int>(integer(
-        *o, m.at("order"), ICheck{[](long long v) { return v >= 1 && v <= 16; }, "an integer in [1, 16]"}));
+    b.order = static_cast<int>(integer(*o, m.at("order"),
+                                       ICheck{[](long long v) { return v >= 1 && v <= kMaxOrder; },
+                                              "an integer in [1, " + std::to_string(kMaxOrder) + "]"}));
     const BladeDiscretization d = bladeDiscretization(b);
-    if (static_cast<long long>(d.order) * d.elements > kMaxElements)
+    if (static_cast<long long>(d.order) * d.elements > kMaxBeamPoints)
       fail(*o, m.at("order"),
            "too many beam points: elements x order = " + std::to_string(d.elements) + " x " +
                std::to_string(d.order),
-           "elements x order <= 100000");
+           "elements x order <= " + std::to_string(kMaxBeamPoints));
   }
 
   BeamRange beam;
@@ -272,13 +273,17 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
   if (const Tree* tw = m.get("twist")) {
     const std::string tp = m.at("twist");
     const Tree& items = list(*tw, tp, "a list of {r_m, twist_deg}");
+    if (items.items.size() > kMaxStations)
+      fail(*tw, tp, "out of range: " + std::to_string(items.items.size()) + " stations",
+           "at most " + std::to_string(kMaxStations) + " stations");
     for (std::size_t i = 0; i < items.items.size(); ++i) {
       const std::string ip = indexed(tp, i);
       const MapView st = map(items.items[i], ip, {"r_m", "twist_deg"});
       const Tree& rn = st.need("r_m", "r_m (m), from the rotation axis");
       TwistStation ts;
       ts.r_m = number(rn, st.at("r_m"));
-      if (!beam.contains(ts.r_m)) fail(rn, st.at("r_m"), "out of range: " + rn.text, "r_m in " + beam.text());
+      if (!beam.contains(ts.r_m))
+        fail(rn, st.at("r_m"), "out of range: " + escapeText(rn.text, 60), "r_m in " + beam.text());
       if (!b.twist.empty() && !(ts.r_m > b.twist.back().r_m))
         fail(rn, st.at("r_m"),
              "stations not increasing: r_m = " + fmt(ts.r_m) + " after " + fmt(b.twist.back().r_m),
@@ -295,6 +300,9 @@ void Reader::readBlade(const Tree& t, const std::string& path, const Tree* radiu
   const Tree& sec_node = m.need("sections", "sections: a list of stations {r_m, stiffness form, mass form}");
   const Tree& secs = list(sec_node, sp, "a list of stations {r_m, stiffness form, mass form}");
   if (secs.items.empty()) fail(sec_node, sp, "no stations", "at least one station");
+  if (secs.items.size() > kMaxStations)
+    fail(sec_node, sp, "out of range: " + std::to_string(secs.items.size()) + " stations",
+         "at most " + std::to_string(kMaxStations) + " stations");
   for (std::size_t i = 0; i < secs.items.size(); ++i) {
     const std::string ip = indexed(sp, i);
     SectionStation s = readStation(secs.items[i], ip, beam);
@@ -316,7 +324,9 @@ void Reader::readRotor(const MapView& top, CaseSpec& c) const {
   RotorSpec& r = c.rotor;
   if (const Tree* n = m.get("blades")) {
     const long long nb = integer(*n, m.at("blades"));
-    if (nb < 1 || nb > 64) fail(*n, m.at("blades"), "out of range: " + n->text, "an integer in [1, 64]");
+    if (nb < 1 || nb > kMaxBlades)
+      fail(*n, m.at("blades"), "out of range: " + quoteText(n->text),
+           "an integer in [1, " + std::to_string(kMaxBlades) + "]");
     r.blades = static_cast<int>(nb);
   }
   const Tree* rad = m.get("omega_rad_s");

@@ -69,13 +69,13 @@ void Reader::readTrim(const MapView& top, CaseSpec& c) const {
       if (!v.empty() && other.find(v) != std::string::npos &&
           std::find(names.begin(), names.end(), v) == names.end())
         fail(cn->items[i], ip,
-             "control '" + v + "' does not match rotor.control, which is given as " +
+             "control " + quoteText(v) + " does not match rotor.control, which is given as " +
                  (swash ? "swashplate height and tilts" : "controls (collective and cyclic)"),
              "one of: " + joinList(names));
       const std::string name = choice(cn->items[i], ip, names);
       const int k = static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
       if (std::find(tr.controls.begin(), tr.controls.end(), control(k)) != tr.controls.end())
-        fail(cn->items[i], ip, "control '" + name + "' listed twice", "each control at most once");
+        fail(cn->items[i], ip, "control " + quoteText(name) + " listed twice", "each control at most once");
       tr.controls.push_back(control(k));
     }
     if (tr.controls.size() != tr.targets.size())

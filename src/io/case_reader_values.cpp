@@ -28,7 +28,7 @@ MapView Reader::map(const Tree& t, const std::string& path, const std::vector<st
     const std::string kpath = join(path, key.name);
     for (const auto& u : unsupported)
       if (u.key == key.name)
-        fail(key.pos, kpath, "'" + key.name + "' (" + u.feature + ") is not supported in this version");
+        fail(key.pos, kpath, quoteText(key.name) + " (" + u.feature + ") is not supported in this version");
     unknownKey(key, kpath, allowed);
   }
   return MapView(*this, t, path);
@@ -37,7 +37,7 @@ MapView Reader::map(const Tree& t, const std::string& path, const std::vector<st
 void Reader::unknownKey(const Tree::Key& key, const std::string& kpath,
                         const std::vector<std::string>& allowed, const std::string& context) const {
   const std::string hint = suggest(key.name, allowed);
-  std::string msg = "unknown key '" + key.name + "'" + context;
+  std::string msg = "unknown key " + quoteText(key.name) + context;
   if (!hint.empty()) {
     fail(key.pos, kpath, msg + " (did you mean '" + hint + "'?)");
   }
@@ -48,7 +48,7 @@ double Reader::number(const Tree& t, const std::string& path, const Check& chk) 
   if (t.kind != Tree::Kind::Scalar || t.quoted) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   const auto v = parseDouble(t.text);
   if (!v) fail(t, path, "wrong type: got " + describe(t), chk.expected);
-  if (!chk.ok(*v)) fail(t, path, "out of range: " + t.text, chk.expected);
+  if (!chk.ok(*v)) fail(t, path, "out of range: " + escapeText(t.text, 60), chk.expected);
   return *v;
 }
 
@@ -56,7 +56,7 @@ long long Reader::integer(const Tree& t, const std::string& path, const ICheck& 
   if (t.kind != Tree::Kind::Scalar || t.quoted) fail(t, path, "wrong type: got " + describe(t), chk.expected);
   const auto v = parseInteger(t.text);
   if (!v) fail(t, path, "wrong type: got " + describe(t), chk.expected);
-  if (!chk.ok(*v)) fail(t, path, "out of range: " + t.text, chk.expected);
+  if (!chk.ok(*v)) fail(t, path, "out of range: " + escapeText(t.text, 60), chk.expected);
   return *v;
 }
 
@@ -79,7 +79,8 @@ std::string Reader::choice(const Tree& t, const std::string& path,
   if (t.kind != Tree::Kind::Scalar) fail(t, path, "wrong type: got " + describe(t), expected);
   if (std::find(options.begin(), options.end(), t.text) != options.end()) return t.text;
   const std::string hint = suggest(t.text, options);
-  fail(t, path, "unknown value '" + t.text + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
+  fail(t, path,
+       "unknown value " + quoteText(t.text) + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
        expected);
 }
 
@@ -156,11 +157,21 @@ std::string Reader::resolveFile(const Tree& t, const std::string& path, const st
   const std::string resolved = p.lexically_normal().string();
   std::error_code ec;
   if (!fs::is_regular_file(p, ec))
-    fail(t, path, "cannot open " + what + " '" + name + "' (looked for '" + resolved + "')",
+    fail(t, path, "cannot open " + what + " " + quoteText(name) + " (looked for '" + resolved + "')",
          "an existing file, relative to the case file's directory");
   std::ifstream in(p);
   if (!in) fail(t, path, "cannot read " + what + " '" + resolved + "'", "a readable file");
   return resolved;
+}
+
+InputError Reader::tableError(const InputError& e, const Tree& t, const std::string& path) const {
+  const std::string where = t.pos.from_set ? std::string("--set")
+                                           : file_ + ":" + std::to_string(std::max(t.pos.line, 1)) + ":" +
+                                                 std::to_string(std::max(t.pos.col, 1));
+  return InputError(e.file(), std::max(e.line(), 1), std::max(e.column(), 1), path,
+                    (e.key().empty() ? std::string() : e.key() + ": ") + e.message() +
+                        " (in the table named at " + where + ")",
+                    e.expected());
 }
 
 /// Reads a CSV table named by the key `path`, with the allowed and required columns.
@@ -172,18 +183,17 @@ CsvTable Reader::table(const Tree& t, const std::string& path, const std::vector
     const std::string& c = tab.columns[j];
     if (std::find(allowed.begin(), allowed.end(), c) != allowed.end()) continue;
     const std::string hint = suggest(c, allowed);
-    throw InputError(tab.file, tab.header_line, tab.column_cols[j], c,
-                     "unknown column '" + c + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                         " in the table named by " + path,
-                     "columns among: " + joinList(allowed));
+    throw InputError(
+        tab.file, tab.header_line, tab.column_cols[j], c,
+        "unknown column " + quoteText(c) + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"),
+        "columns among: " + joinList(allowed));
   }
   for (const auto& c : required)
     if (tab.column(c) < 0)
-      throw InputError(tab.file, tab.header_line, 1, c,
-                       "missing column '" + c + "' in the table named by " + path,
+      throw InputError(tab.file, tab.header_line, 1, c, "missing column '" + c + "'",
                        "a header with the columns " + joinList(required));
   if (tab.rows.empty())
-    throw InputError(tab.file, tab.header_line, 1, "", "the table named by " + path + " has no data rows",
+    throw InputError(tab.file, tab.header_line, 1, "", "the table has no data rows",
                      "at least one row of numbers after the header");
   return tab;
 }
@@ -207,7 +217,8 @@ TimeFunction Reader::timeFunction(const Tree& t, const std::string& path) const 
     for (const auto& [other, other_keys] : keys_of)
       if (std::find(other_keys.begin(), other_keys.end(), key.name) != other_keys.end())
         fail(key.pos, join(path, key.name),
-             "key '" + key.name + "' belongs to time_function type '" + other + "', not '" + type + "'",
+             "key " + quoteText(key.name) + " belongs to time_function type '" + other + "', not '" + type +
+                 "'",
              "for type " + type + " only: " + joinList(allowed));
     unknownKey(key, join(path, key.name), allowed, " for time_function type '" + type + "'");
   }
@@ -248,18 +259,20 @@ TimeFunction Reader::timeFunction(const Tree& t, const std::string& path) const 
         f.g.push_back(tg[1]);
       }
     } else {
-      const CsvTable tab = table(*file, m.at("file"), {"time_s", "g"}, {"time_s", "g"});
-      const int it = tab.column("time_s"), ig = tab.column("g");
-      for (std::size_t i = 0; i < tab.rows.size(); ++i) {
-        const double ti = tab.rows[i][static_cast<std::size_t>(it)];
-        if (!f.t_s.empty() && !(ti > f.t_s.back()))
-          throw InputError(tab.file, tab.row_lines[i], tab.cell_cols[i][static_cast<std::size_t>(it)],
-                           "time_s",
-                           "time not increasing: t = " + fmt(ti) + " after t = " + fmt(f.t_s.back()),
-                           "time_s > " + fmt(f.t_s.back()) + " (times strictly increasing)");
-        f.t_s.push_back(ti);
-        f.g.push_back(tab.rows[i][static_cast<std::size_t>(ig)]);
-      }
+      inTable(*file, m.at("file"), [&] {
+        const CsvTable tab = table(*file, m.at("file"), {"time_s", "g"}, {"time_s", "g"});
+        const int it = tab.column("time_s"), ig = tab.column("g");
+        for (std::size_t i = 0; i < tab.rows.size(); ++i) {
+          const double ti = tab.rows[i][static_cast<std::size_t>(it)];
+          if (!f.t_s.empty() && !(ti > f.t_s.back()))
+            throw InputError(tab.file, tab.row_lines[i], tab.cell_cols[i][static_cast<std::size_t>(it)],
+                             "time_s",
+                             "time not increasing: t = " + fmt(ti) + " after t = " + fmt(f.t_s.back()),
+                             "time_s > " + fmt(f.t_s.back()) + " (times strictly increasing)");
+          f.t_s.push_back(ti);
+          f.g.push_back(tab.rows[i][static_cast<std::size_t>(ig)]);
+        }
+      });
     }
   }
   return f;

@@ -1,6 +1,7 @@
 #include "rotorsim/io/csv_table.hpp"
 
 #include <fstream>
+#include <string_view>
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/core/text.hpp"
@@ -13,14 +14,35 @@ int CsvTable::column(const std::string& name) const {
   return -1;
 }
 
+std::string readTableText(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "", "cannot open the " + what, "an existing, readable text file");
+  // At most one byte past the limit is read: a huge file is refused, never loaded.
+  std::string text(kMaxTableBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxTableBytes)
+    throw InputError(
+        path, 1, 1, "",
+        "the " + what + " is larger than the limit of " + std::to_string(kMaxTableBytes) + " bytes",
+        "a table file of at most 64 MiB");
+  text = normaliseText(text);
+  if (const auto b = findBinaryByte(text))
+    throw InputError(path, b->line, b->column, "", binaryByteMessage(*b) + " (is it the right file?)",
+                     "a plain-text " + what);
+  return text;
+}
+
 CsvTable readCsvTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "", "cannot open the table file", "an existing, readable CSV file");
+  const std::string text = readTableText(path, "table file");
   CsvTable tab;
   tab.file = path;
-  std::string raw;
   int lineno = 0;
-  while (std::getline(in, raw)) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::string raw = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    pos = nl == std::string::npos ? text.size() : nl + 1;
     ++lineno;
     const std::size_t hash = raw.find('#');
     const std::string line = hash == std::string::npos ? raw : raw.substr(0, hash);
@@ -42,6 +64,11 @@ CsvTable readCsvTable(const std::string& path) {
     }
     if (tab.columns.empty()) {
       tab.header_line = lineno;
+      if (cells.size() > kMaxTableColumns)
+        throw InputError(path, lineno, 1, "",
+                         "the header has " + std::to_string(cells.size()) + " columns, over the limit of " +
+                             std::to_string(kMaxTableColumns),
+                         "at most " + std::to_string(kMaxTableColumns) + " columns");
       for (std::size_t j = 0; j < cells.size(); ++j) {
         std::string name = cells[j];
         if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
@@ -51,7 +78,7 @@ CsvTable readCsvTable(const std::string& path) {
                            "empty column name in the header (column " + std::to_string(j + 1) + ")",
                            "a header row of column names, e.g. r_m, fz_N_m");
         if (tab.column(name) >= 0)
-          throw InputError(path, lineno, cols[j], name, "duplicate column '" + name + "'",
+          throw InputError(path, lineno, cols[j], name, "duplicate column " + quoteText(name),
                            "each column once");
         tab.columns.push_back(name);
         tab.column_cols.push_back(cols[j]);
@@ -64,12 +91,16 @@ CsvTable readCsvTable(const std::string& path) {
                            std::to_string(tab.header_line) + ") has " + std::to_string(tab.columns.size()) +
                            " columns",
                        std::to_string(tab.columns.size()) + " comma-separated numbers per row");
+    if (tab.rows.size() == kMaxTableRows)
+      throw InputError(path, lineno, 1, "",
+                       "more than " + std::to_string(kMaxTableRows) + " rows, the limit of a table file",
+                       "at most " + std::to_string(kMaxTableRows) + " rows");
     std::vector<double> row(cells.size());
     for (std::size_t j = 0; j < cells.size(); ++j) {
       const auto v = parseDouble(cells[j]);
       if (!v)
         throw InputError(path, lineno, cols[j], tab.columns[j],
-                         cells[j].empty() ? "empty cell" : "not a number: '" + cells[j] + "'",
+                         cells[j].empty() ? "empty cell" : "not a number: " + quoteText(cells[j]),
                          "a finite number");
       row[j] = *v;
     }
@@ -78,7 +109,10 @@ CsvTable readCsvTable(const std::string& path) {
     tab.cell_cols.push_back(std::move(cols));
   }
   if (tab.columns.empty())
-    throw InputError(path, 0, 0, "", "the table file has no header row", "a header row of column names");
+    throw InputError(path, 1, 1, "",
+                     text.empty() ? "the table file is empty"
+                                  : "the table file has no header row (only blank or comment lines)",
+                     "a header row of column names");
   return tab;
 }
 

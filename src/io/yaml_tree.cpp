@@ -85,52 +85,199 @@ namespace {
 [[noreturn]] void fail(const std::string& file, const Pos& p, const std::string& key, const std::string& msg,
                        const std::string& expected = {}) {
   if (p.from_set) throw InputError("--set", 0, 0, key, msg, expected);
-  throw InputError(file, p.line, p.col, key, msg, expected);
+  throw InputError(file, std::max(p.line, 1), std::max(p.col, 1), key, msg, expected);
 }
 
-Tree fromYaml(const YAML::Node& n, bool from_set, const std::string& path, const std::string& file) {
-  Tree t;
-  const YAML::Mark m = n.Mark();
-  if (!from_set && m.line >= 0) t.pos = Pos{m.line + 1, m.column + 1, false};
-  t.pos.from_set = from_set;
-  switch (n.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: t.kind = Tree::Kind::Null; break;
-    case YAML::NodeType::Scalar:
-      t.kind = Tree::Kind::Scalar;
-      t.text = n.Scalar();
-      t.quoted = n.Tag() == "!";
-      break;
-    case YAML::NodeType::Sequence: {
-      t.kind = Tree::Kind::Seq;
-      std::size_t i = 0;
-      for (const auto& item : n) t.items.push_back(fromYaml(item, from_set, indexed(path, i++), file));
-      break;
-    }
-    case YAML::NodeType::Map:
-      t.kind = Tree::Kind::Map;
-      for (const auto& kv : n) {
-        Tree::Key key;
-        const YAML::Mark km = kv.first.Mark();
-        if (!from_set && km.line >= 0) key.pos = Pos{km.line + 1, km.column + 1, false};
-        key.pos.from_set = from_set;
-        if (!kv.first.IsScalar()) fail(file, key.pos, path, "a key must be a plain name", "key: value");
-        key.name = kv.first.Scalar();
-        const std::string kpath = join(path, key.name);
-        if (const Tree::Key* prev = t.findKey(key.name))
-          fail(
-              file, key.pos, kpath,
-              "duplicate key '" + key.name + "' (first given at line " + std::to_string(prev->pos.line) + ")",
-              "each key once per mapping");
-        Tree value = fromYaml(kv.second, from_set, kpath, file);
-        if (value.kind == Tree::Kind::Null) value.pos = key.pos;  // yaml-cpp marks an empty value oddly
-        t.keys.push_back(std::move(key));
-        t.items.push_back(std::move(value));
-      }
-      break;
+// Text checks before yaml-cpp parses it: size, binary bytes, and the nesting depth. yaml-cpp 0.7 recurses
+// once per level (its own guard stops at 2000 levels, deep enough to overflow a small stack under ASan), so
+// the depth is estimated here from the text: flow brackets outside quotes and comments, plus, for block
+// lines, the number of indentation levels open and the compact "- " / "? " indicators that start the line.
+void checkText(const std::string& text, const std::string& file, const Pos& origin) {
+  if (text.size() > kMaxCaseBytes)
+    fail(file, origin, "", "the text is larger than the limit of " + std::to_string(kMaxCaseBytes) + " bytes",
+         "a case file of at most 4 MiB (large tables belong in table files)");
+  if (const auto b = findBinaryByte(text)) {
+    Pos p = origin;
+    if (!p.from_set) p = Pos{b->line, b->column, false};
+    fail(file, p, "", binaryByteMessage(*b), "a YAML text file (UTF-8)");
   }
-  return t;
+  int flow = 0, line = 1, col = 0;
+  char quote = 0;
+  bool comment = false, line_start = true;
+  std::vector<int> indents;  // open block indentation levels
+  int lead = 0;              // leading blanks of the current line
+  char prev = '\n';
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++col;
+    if (c == '\n') {
+      ++line;
+      col = 0;
+      comment = false;
+      line_start = true;
+      lead = 0;
+      prev = c;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == '\\' && quote == '"') {
+        ++i;  // an escape: the next byte is never the closing quote
+        ++col;
+      } else if (c == quote) {
+        quote = 0;
+      }
+      prev = c;
+      continue;
+    }
+    int depth = flow;
+    if (line_start && flow == 0) {
+      if (c == ' ') {
+        ++lead;
+        prev = c;
+        continue;
+      }
+      line_start = false;
+      if (c == '#') {
+        comment = true;
+        continue;
+      }
+      while (!indents.empty() && indents.back() >= lead) indents.pop_back();
+      indents.push_back(lead);
+      // Compact indicators on the line ("- - - x", "? ? x") each open one more level.
+      int compact = 0;
+      std::size_t j = i;
+      while (j + 1 < text.size() && (text[j] == '-' || text[j] == '?') && (text[j + 1] == ' ')) {
+        ++compact;
+        j += 2;
+        while (j < text.size() && text[j] == ' ') ++j;
+      }
+      depth = static_cast<int>(indents.size()) + compact;
+    } else if (line_start) {
+      line_start = false;
+    }
+    if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+      comment = true;
+      continue;
+    }
+    if ((c == '\'' || c == '"') && (prev == ' ' || prev == '\t' || prev == '\n' || prev == '[' ||
+                                    prev == '{' || prev == ',' || prev == ':' || prev == '-'))
+      quote = c;
+    if (c == '[' || c == '{') depth = ++flow + static_cast<int>(indents.size());
+    if ((c == ']' || c == '}') && flow > 0) --flow;
+    if (depth > kMaxDepth) {
+      Pos p = origin;
+      if (!p.from_set) p = Pos{line, col, false};
+      fail(file, p, "", "nesting deeper than " + std::to_string(kMaxDepth) + " levels",
+           "at most " + std::to_string(kMaxDepth) + " nested lists and mappings");
+    }
+    prev = c;
+  }
 }
+
+// yaml-cpp to Tree. An alias is the very node it names (yaml-cpp 0.7 builds a graph), so a node met again
+// among its own ancestors is a cycle (`&a [*a]`), and every visit counts against the node budget, which
+// bounds what aliases can expand to.
+class Converter {
+public:
+  Converter(std::string file, bool from_set, Pos origin)
+      : file_(std::move(file)), from_set_(from_set), origin_(origin) {}
+
+  Tree convert(const YAML::Node& n, const std::string& path, const Pos& parent) {
+    Tree t;
+    const YAML::Mark m = n.Mark();
+    t.pos = parent;
+    if (!from_set_ && m.line >= 0) t.pos = Pos{m.line + 1, m.column + 1, false};
+    t.pos.from_set = from_set_;
+    if (from_set_) t.pos = origin_;
+    if (++nodes_ > kMaxNodes)
+      fail(file_, t.pos, path,
+           "the document expands to more than " + std::to_string(kMaxNodes) +
+               " nodes (an alias repeats all it names)",
+           "at most " + std::to_string(kMaxNodes) + " values after alias expansion");
+    if (n.IsSequence() || n.IsMap()) {
+      for (const YAML::Node& a : ancestors_)
+        if (a.is(n))
+          fail(file_, t.pos, path, "recursive alias: the node contains an alias to itself",
+               "an alias to a node defined before it, outside it");
+      if (static_cast<int>(ancestors_.size()) >= kMaxDepth)
+        fail(file_, t.pos, path, "nesting deeper than " + std::to_string(kMaxDepth) + " levels",
+             "at most " + std::to_string(kMaxDepth) + " nested lists and mappings");
+      ancestors_.push_back(n);
+    }
+    switch (n.Type()) {
+      case YAML::NodeType::Undefined:
+      case YAML::NodeType::Null: t.kind = Tree::Kind::Null; break;
+      case YAML::NodeType::Scalar:
+        t.kind = Tree::Kind::Scalar;
+        t.text = n.Scalar();
+        t.quoted = n.Tag() == "!";
+        break;
+      case YAML::NodeType::Sequence: {
+        t.kind = Tree::Kind::Seq;
+        std::size_t i = 0;
+        for (const auto& item : n) t.items.push_back(convert(item, indexed(path, i++), t.pos));
+        break;
+      }
+      case YAML::NodeType::Map:
+        t.kind = Tree::Kind::Map;
+        for (const auto& kv : n) {
+          Tree::Key key;
+          const YAML::Mark km = kv.first.Mark();
+          key.pos = t.pos;
+          if (!from_set_ && km.line >= 0) key.pos = Pos{km.line + 1, km.column + 1, false};
+          key.pos.from_set = from_set_;
+          if (++nodes_ > kMaxNodes)
+            fail(file_, key.pos, path,
+                 "the document expands to more than " + std::to_string(kMaxNodes) +
+                     " nodes (an alias repeats all it names)",
+                 "at most " + std::to_string(kMaxNodes) + " values after alias expansion");
+          if (!kv.first.IsScalar()) fail(file_, key.pos, path, "a key must be a plain name", "key: value");
+          key.name = kv.first.Scalar();
+          const std::string kpath = join(path, key.name);
+          if (const Tree::Key* prev = t.findKey(key.name))
+            fail(file_, key.pos, kpath,
+                 "duplicate key " + quoteText(key.name) + " (first given at line " +
+                     std::to_string(prev->pos.line) + ")",
+                 "each key once per mapping");
+          Tree value = convert(kv.second, kpath, key.pos);
+          if (value.kind == Tree::Kind::Null) value.pos = key.pos;  // yaml-cpp marks an empty value oddly
+          t.keys.push_back(std::move(key));
+          t.items.push_back(std::move(value));
+        }
+        break;
+    }
+    if (n.IsSequence() || n.IsMap()) ancestors_.pop_back();
+    return t;
+  }
+
+private:
+  std::string file_;
+  bool from_set_;
+  Pos origin_;
+  std::size_t nodes_ = 0;
+  std::vector<YAML::Node> ancestors_;
+};
+
+// YAML text to Tree with the limits and yaml-cpp's exceptions turned into InputErrors.
+Tree load(const std::string& text, const std::string& file, bool from_set, const std::string& path) {
+  Pos origin;
+  origin.from_set = from_set;
+  checkText(text, file, origin);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    Pos top{1, 1, from_set};
+    return Converter(file, from_set, origin).convert(root, path, top);
+  } catch (const YAML::Exception& e) {
+    if (from_set)
+      throw InputError("--set", 0, 0, path, "cannot parse the value " + quoteText(text) + ": " + e.msg,
+                       "a YAML scalar or flow collection, e.g. 5e-4, tip, [0, 0, 1]");
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
+    const int col = e.mark.column >= 0 ? e.mark.column + 1 : 1;
+    throw InputError(file, line, col, "", "YAML syntax error: " + e.msg, "valid YAML (indent with spaces)");
+  }
+}
+
 }  // namespace
 
 std::string describe(const Tree& t) {
@@ -138,21 +285,16 @@ std::string describe(const Tree& t) {
     case Tree::Kind::Null: return "an empty value";
     case Tree::Kind::Seq: return "a list";
     case Tree::Kind::Map: return "a mapping";
-    case Tree::Kind::Scalar: return t.quoted ? "the string \"" + t.text + "\"" : "'" + t.text + "'";
+    case Tree::Kind::Scalar:
+      return t.quoted ? "the string \"" + escapeText(t.text, 60) + "\"" : quoteText(t.text);
   }
   return "?";
 }
 
 Tree parseYaml(const std::string& text, const std::string& file) {
-  try {
-    const YAML::Node root = YAML::Load(text);
-    return fromYaml(root, false, "", file);
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    const int col = e.mark.column >= 0 ? e.mark.column + 1 : 0;
-    throw InputError(file, line, col, "", "YAML syntax error: " + e.msg, "valid YAML (indent with spaces)");
-  }
+  return load(normaliseText(text), file, false, "");
 }
+
 void applyOverride(Tree& root, const std::string& spec) {
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos || trim(spec.substr(0, eq)).empty())
@@ -189,13 +331,7 @@ void applyOverride(Tree& root, const std::string& spec) {
     i = j;
   }
 
-  Tree value_tree;
-  try {
-    value_tree = fromYaml(YAML::Load(value), true, path, "--set");
-  } catch (const YAML::Exception& e) {
-    throw InputError("--set", 0, 0, path, "cannot parse the value '" + value + "': " + e.msg,
-                     "a YAML scalar or flow collection, e.g. 5e-4, tip, [0, 0, 1]");
-  }
+  Tree value_tree = load(value, "--set", true, path);
 
   Tree* cur = &root;
   std::string sofar;
@@ -207,8 +343,9 @@ void applyOverride(Tree& root, const std::string& spec) {
       }
       if (cur->kind != Tree::Kind::Map)
         throw InputError("--set", 0, 0, path,
-                         "cannot set '" + s.key + "': '" + (sofar.empty() ? "(top level)" : sofar) + "' is " +
-                             describe(*cur) + ", not a mapping");
+                         "cannot set " + quoteText(s.key) + ": " +
+                             quoteText(sofar.empty() ? "(top level)" : sofar) + " is " + describe(*cur) +
+                             ", not a mapping");
       sofar = join(sofar, s.key);
       std::size_t k = 0;
       while (k < cur->keys.size() && cur->keys[k].name != s.key) ++k;
@@ -224,12 +361,12 @@ void applyOverride(Tree& root, const std::string& spec) {
       cur = &cur->items[k];
     } else {
       if (cur->kind != Tree::Kind::Seq)
-        throw InputError("--set", 0, 0, path, "'" + sofar + "' is " + describe(*cur) + ", not a list",
+        throw InputError("--set", 0, 0, path, quoteText(sofar) + " is " + describe(*cur) + ", not a list",
                          "an index only after a list key");
       if (static_cast<std::size_t>(s.index) >= cur->items.size())
         throw InputError("--set", 0, 0, path,
-                         "index " + std::to_string(s.index) + " is out of range: '" + sofar + "' has " +
-                             std::to_string(cur->items.size()) + " items",
+                         "index " + std::to_string(s.index) + " is out of range: " + quoteText(sofar) +
+                             " has " + std::to_string(cur->items.size()) + " items",
                          "an index in [0, " + std::to_string(cur->items.size()) + ")");
       sofar = indexed(sofar, static_cast<std::size_t>(s.index));
       cur = &cur->items[static_cast<std::size_t>(s.index)];

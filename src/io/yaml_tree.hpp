@@ -41,11 +41,21 @@ struct Tree {
   }
 };
 
-/// "an empty value", "a list", "a mapping", "'text'" or "the string \"text\"" (for messages).
+// Reader limits (docs/case-format.md "Input limits"): far beyond any real case, they keep hostile text from
+// exhausting the stack (deep nesting: yaml-cpp's parser and the tree conversion recurse) or the memory
+// (aliases, `&a [*a, *a]`, repeat what they name without costing text).
+inline constexpr std::size_t kMaxCaseBytes = 4u << 20;  // a case file, and one --set value
+inline constexpr int kMaxDepth = 64;                    // nested lists and mappings
+inline constexpr std::size_t kMaxNodes = 200000;        // tree nodes after alias expansion
+
+/// "an empty value", "a list", "a mapping", "'text'" or "the string \"text\"" (for messages); text is
+/// escaped and cut (quoteText).
 std::string describe(const Tree& t);
 
 /// Parses YAML text into a tree; `file` names it in messages (InputError "FILE:LINE:COL: error: YAML syntax
-/// error: ..." or a duplicate key).
+/// error: ..." or a duplicate key). The text is normalised first (BOM, CR and CRLF line ends), then checked
+/// against the limits above: size, binary bytes, nesting depth (on the text, before yaml-cpp sees it), alias
+/// cycles and the expanded node count.
 Tree parseYaml(const std::string& text, const std::string& file);
 
 /// Applies one `--set key.path=value` override to the tree (the value parsed as a YAML scalar or flow

@@ -306,7 +306,7 @@ TEST_CASE("case reader: --set overrides", "[unit]") {
   }
   SECTION("a bad value names --set") {
     const InputError e = errorOf([&] { readCase(path, {"rotor.blade.elements=many"}); });
-    checkError(e, "--set", 0, "rotor.blade.elements", "wrong type: got 'many'", "an integer in [1, 100000]");
+    checkError(e, "--set", 0, "rotor.blade.elements", "wrong type: got 'many'", "an integer in [1, 1000]");
   }
   SECTION("an index beyond the list") {
     const InputError e = errorOf([&] { readCase(path, {"rotor.blade.sections[3].r_m=0.5"}); });
@@ -435,7 +435,7 @@ TEST_CASE("case reader: out of range", "[unit]") {
     Scratch s;
     const std::string path = s.write("range.yaml", edit("    elements: 4\n", "    elements: 0\n"));
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, path, 10, "rotor.blade.elements", "out of range: 0", "an integer in [1, 100000]");
+    checkError(e, path, 10, "rotor.blade.elements", "out of range: 0", "an integer in [1, 1000]");
     CHECK(std::string(e.what()) ==
           path + ":10:15: error: rotor.blade.elements: out of range: 0 (expected an integer in [1, 100000])");
   }
@@ -544,8 +544,8 @@ TEST_CASE("case reader: missing required key", "[unit]") {
       errorOf([&] { readCaseText(edit("    elements: 4\n", "    elements: 4\n    order: 17\n"), "o.yaml"); });
   checkError(e, "o.yaml", 11, "rotor.blade.order", "out of range: 17", "an integer in [1, 16]");
   const InputError e2 = errorOf(
-      [&] { readCaseText(edit("    elements: 4\n", "    elements: 50000\n    order: 3\n"), "o.yaml"); });
-  checkError(e2, "o.yaml", 11, "rotor.blade.order", "too many beam points", "elements x order <= 100000");
+      [&] { readCaseText(edit("    elements: 4\n", "    elements: 1000\n    order: 5\n"), "o.yaml"); });
+  checkError(e2, "o.yaml", 11, "rotor.blade.order", "too many beam points", "elements x order <= 4000");
 
   const InputError f = errorOf([&] { readCaseText(edit("schema_version: 1\n", ""), "m.yaml"); });
   checkError(f, "m.yaml", 1, "schema_version", "missing required key 'schema_version'", "schema_version: 1");
@@ -636,29 +636,31 @@ TEST_CASE("case reader: inconsistent tables", "[unit]") {
         s.write("tf.yaml", edit("force_N: [0, 0, 50]\n",
                                 "force_N: [0, 0, 50]\n    time_function: {type: table, file: g.csv}\n"));
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, (s.dir / "g.csv").string(), 4, "time_s", "time not increasing: t = 1 after t = 2",
-               "time_s > 2");
+    checkError(e, (s.dir / "g.csv").string(), 4, "loads[0].time_function.file",
+               "time_s: time not increasing: t = 1 after t = 2", "time_s > 2");
   }
   SECTION("CSV row with the wrong number of cells") {
     s.write("air.csv", "# comment\nr_m,fz_N_m\n0.2,1\n0.5,2,3\n");
     const std::string path = s.write("dist.yaml", kBase + "  - distributed: {file: air.csv}\n");
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, (s.dir / "air.csv").string(), 4, "",
+    checkError(e, (s.dir / "air.csv").string(), 4, "loads[1].distributed.file",
                "row has 3 cells but the header (line 2) has 2 columns", "2 comma-separated numbers per row");
   }
   SECTION("CSV cell that is not a number names the column") {
     s.write("air.csv", "r_m, fz_N_m\n0.2, 1\n0.5, lots\n");
     const std::string path = s.write("dist.yaml", kBase + "  - distributed: {file: air.csv}\n");
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, (s.dir / "air.csv").string(), 3, "fz_N_m", "not a number: 'lots'", "a finite number");
+    checkError(e, (s.dir / "air.csv").string(), 3, "loads[1].distributed.file",
+               "fz_N_m: not a number: 'lots'", "a finite number");
+    CHECK_THAT(e.message(), Contains("(in the table named at " + path + ":19:"));
     CHECK(e.column() == 6);
   }
   SECTION("CSV with an unknown column") {
     s.write("air.csv", "r_m,fz_N\n0.2,1\n");
     const std::string path = s.write("dist.yaml", kBase + "  - distributed: {file: air.csv}\n");
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, (s.dir / "air.csv").string(), 1, "fz_N", "unknown column 'fz_N' (did you mean 'fz_N_m'?)",
-               "fz_N_m");
+    checkError(e, (s.dir / "air.csv").string(), 1, "loads[1].distributed.file",
+               "fz_N: unknown column 'fz_N' (did you mean 'fz_N_m'?)", "fz_N_m");
   }
   SECTION("r x psi grid with a missing entry") {
     s.write("air.csv", "r_m,psi_deg,fz_N_m\n0.2,0,1\n0.2,90,2\n0.5,0,3\n");
@@ -671,8 +673,9 @@ TEST_CASE("case reader: inconsistent tables", "[unit]") {
     s.write("air.csv", "r_m,psi_deg,fz_N_m\n0.2,0,1\n0.2,0,2\n");
     const std::string path = s.write("dist.yaml", kBase + "  - distributed: {file: air.csv}\n");
     const InputError e = errorOf([&] { readCase(path); });
-    checkError(e, (s.dir / "air.csv").string(), 3, "psi_deg",
-               "duplicate row for r_m = 0.2, psi_deg = 0 (first at line 2)", "one row per r_m and psi_deg");
+    checkError(e, (s.dir / "air.csv").string(), 3, "loads[1].distributed.file",
+               "psi_deg: duplicate row for r_m = 0.2, psi_deg = 0 (first at line 2)",
+               "one row per r_m and psi_deg");
   }
 }
 

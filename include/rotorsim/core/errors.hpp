@@ -3,10 +3,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotorsim/core/text.hpp"
+
 namespace rotorsim {
 
 /// Invalid input: names the file, the 1-based line and column, the key path and what was expected.
-/// what() is formatted as "FILE:LINE:COL: error: key.path: message (expected ...)".
+/// what() is formatted as "FILE:LINE:COL: error: key.path: message (expected ...)", always one line: control
+/// characters in any part (the file name included) are escaped (escapeText), so no input can split the line
+/// or drive the terminal.
 class InputError : public std::runtime_error {
 public:
   InputError(std::string file, int line, int column, std::string key, std::string message,
@@ -24,12 +28,12 @@ public:
 
   static std::string format(const std::string& file, int line, int column, const std::string& key,
                             const std::string& message, const std::string& expected) {
-    std::string s = file;
+    std::string s = escapeText(file);
     if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column > 0 ? column : 1);
     s += ": error: ";
-    if (!key.empty()) s += key + ": ";
-    s += message;
-    if (!expected.empty()) s += " (expected " + expected + ")";
+    if (!key.empty()) s += escapeText(key) + ": ";
+    s += message.empty() ? std::string("invalid input") : escapeText(message);
+    if (!expected.empty()) s += " (expected " + escapeText(expected) + ")";
     return s;
   }
 
