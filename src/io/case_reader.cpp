@@ -21,8 +21,8 @@ CaseSpec Reader::resolve(const Tree& root) {
   const Tree& sv = top.need("schema_version", "schema_version: 1");
   c.schema_version = static_cast<int>(integer(sv, "schema_version"));
   if (c.schema_version != 1)
-    fail(sv, "schema_version", "schema_version " + quoteText(sv.text) + " is not supported by this version",
-         "1");
+    fail(sv, "schema_version",
+         "schema_version " + escapeText(sv.text, 60) + " is not supported by this version", "1");
 
   if (const Tree* n = top.get("name")) {
     c.name = trim(string(*n, "name", "a non-empty name without '/'"));

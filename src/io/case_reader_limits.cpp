@@ -106,9 +106,15 @@ void Reader::checkLimits(const Tree& root, const CaseSpec& c) const {
   const bool marching = a.type == AnalysisSpec::Type::Transient || a.type == AnalysisSpec::Type::Periodic ||
                         a.type == AnalysisSpec::Type::Trim;
   if (marching) {
-    if (a.steps_per_rev > kMaxStepsPerRev) {
+    // A transient keeps only dt_s (steps_per_rev is resolved for periodic and trim), so its steps_per_rev is
+    // recovered; a transient given dt_s alone is bounded by its step count below.
+    const bool spr_given = nodeAt(root, "analysis.steps_per_rev") != nullptr;
+    const double per_rev = a.steps_per_rev > 0        ? a.steps_per_rev
+                           : spr_given && omega > 0.0 ? 2.0 * std::numbers::pi / (omega * a.dt_s)
+                                                      : 0.0;
+    if (per_rev > kMaxStepsPerRev * (1.0 + 1e-9)) {
       const std::string k = first({"analysis.steps_per_rev", "analysis.dt_s"});
-      fail(node(k), k, "out of range: " + std::to_string(a.steps_per_rev) + " steps per revolution",
+      fail(node(k), k, "out of range: " + fmt(std::round(per_rev)) + " steps per revolution",
            "at most " + std::to_string(kMaxStepsPerRev) + " steps per revolution");
     }
     const double steps = a.t_end_s / a.dt_s;

@@ -437,7 +437,7 @@ TEST_CASE("case reader: out of range", "[unit]") {
     const InputError e = errorOf([&] { readCase(path); });
     checkError(e, path, 10, "rotor.blade.elements", "out of range: 0", "an integer in [1, 1000]");
     CHECK(std::string(e.what()) ==
-          path + ":10:15: error: rotor.blade.elements: out of range: 0 (expected an integer in [1, 100000])");
+          path + ":10:15: error: rotor.blade.elements: out of range: 0 (expected an integer in [1, 1000])");
   }
   SECTION("negative length") {
     const InputError e = errorOf([&] { readCaseText(edit("length_m: 1.0", "length_m: -1.0"), "r.yaml"); });
