@@ -16,6 +16,16 @@ option(ROTORSIM_BUILD_TESTS "Build the Catch2 tests and register them with ctest
 option(ROTORSIM_BUILD_BENCH "Build bench/ (run on demand with the 'bench' target, never under ctest)" ON)
 option(ROTORSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; docs/fuzzing.md)" OFF)
 
+# The fuzz build (its own build directory, clang) builds only the readers and the fuzz targets, which need
+# Eigen and yaml-cpp alone (SUNDIALS' CMake config wants OpenMP, which Debian's clang lacks).
+if(ROTORSIM_FUZZ)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(yaml-cpp 0.7 REQUIRED)
+  add_compile_options(-Wall -Wextra -Wpedantic)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # ---- Dependencies (all from Debian 12 packages, see README.md) -------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)  # cmake/FindSuiteSparse.cmake
@@ -100,6 +110,3 @@ if(ROTORSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(examples)
-if(ROTORSIM_FUZZ)
-  add_subdirectory(fuzz)
-endif()

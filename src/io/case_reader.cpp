@@ -83,10 +83,9 @@ CaseSpec readCase(const std::string& path, const std::vector<std::string>& set_o
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(path, 0, 0, "", "cannot open the case file for reading", "a readable YAML case file");
-  // Read at most one byte past the limit: parseYaml reports the size, and a huge file is never loaded.
-  std::string text(kMaxCaseBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // At most one chunk past the limit is read: parseYaml refuses it, and a huge file is never loaded.
+  std::string text;
+  readAtMost(in, text, kMaxCaseBytes);
   Reader reader(path, baseDir(path));
   return readParsed(reader, path, text, set_overrides);
 }

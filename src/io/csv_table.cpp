@@ -17,10 +17,9 @@ int CsvTable::column(const std::string& name) const {
 std::string readTableText(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "", "cannot open the " + what, "an existing, readable text file");
-  // At most one byte past the limit is read: a huge file is refused, never loaded.
-  std::string text(kMaxTableBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // At most one chunk past the limit is read: a huge file is refused, never loaded.
+  std::string text;
+  readAtMost(in, text, kMaxTableBytes);
   if (text.size() > kMaxTableBytes)
     throw InputError(
         path, 1, 1, "",

@@ -99,6 +99,17 @@ inline std::string escapeText(std::string_view s, std::size_t max_chars = 0) {
 /// escapeText cut to about 60 characters, in single quotes: how a value or key from the input is echoed.
 inline std::string quoteText(std::string_view s) { return "'" + escapeText(s, 60) + "'"; }
 
+/// Appends what `in` holds to `out`, in chunks, stopping once `out` is longer than `limit`: a file past the
+/// limit is refused without being loaded, and a small one costs no more than its size.
+template <class Stream>
+void readAtMost(Stream& in, std::string& out, std::size_t limit) {
+  char buf[1 << 16];
+  while (out.size() <= limit && in.read(buf, sizeof buf).gcount() > 0) {
+    out.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+  }
+}
+
 /// Text as read from a file, made uniform before it is parsed: a leading UTF-8 byte-order mark dropped, CRLF
 /// and lone CR (old Mac files) turned into LF, so every reader counts lines the same way.
 inline std::string normaliseText(std::string_view s) {
