@@ -88,7 +88,7 @@ void Reader::readAero(const MapView& m, RotorSpec& r) const {
     // The aerodynamic span lies on the blade: a cutout at or past the tip leaves no lifting line (the run
     // would write empty airloads), a station past the tip describes no blade.
     const double tip = r.blade.root_radius_m + r.blade.length_m;
-    const std::string span = "[" + fmt(beam_root) + ", " + fmt(tip) + ") (the blade, from the rotation axis)";
+    const std::string span = "[0, " + fmt(tip) + ") (before the tip, from the rotation axis)";
     if (a.root_cutout_m >= tip)
       fail(*am.get("root_cutout_m"), am.at("root_cutout_m"),
            "out of range: the root cutout " + fmt(a.root_cutout_m) + " m is at or beyond the tip (" +

@@ -360,6 +360,7 @@ TEST_CASE("hostile input: check-time consistency and limits", "[unit]") {
       const InputError e = errorOf([&] { readCase(hover, {std::string("rotor.aero.root_cutout_m=") + v}); });
       CHECK(e.key() == "rotor.aero.root_cutout_m");
       CHECK_THAT(e.message(), Contains("at or beyond the tip (1.129 m)"));
+      CHECK(e.expected() == "root_cutout_m in [0, 1.129) (before the tip, from the rotation axis)");
     }
     CHECK_NOTHROW(readCase(hover, {"rotor.aero.root_cutout_m=1.0"}));
   }
