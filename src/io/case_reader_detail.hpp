@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/core/text.hpp"
 #include "rotorsim/io/case_spec.hpp"
 #include "rotorsim/io/csv_table.hpp"
 #include "yaml_tree.hpp"
