@@ -12,7 +12,16 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_case_reader fuzz_set_override fuzz_c81 fuzz_csv)
 build=${ROTORSIM_FUZZ_BUILD:-build-fuzz}
 
-command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 2; }
+# clang and its sanitizer/libFuzzer runtimes (Debian 12: libclang-rt-14-dev is not pulled in by clang)
+need=()
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${db:Status-Status}\n' "$p" 2>/dev/null | grep -qx installed || need+=("$p")
+done
+if ((${#need[@]})); then
+  ((EUID == 0)) || { echo "fuzz.sh: need root to install ${need[*]}" >&2; exit 2; }
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get install -y --no-install-recommends "${need[@]}" || { apt-get update && apt-get install -y --no-install-recommends "${need[@]}"; }
+fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROTORSIM_FUZZ=ON \
     -DROTORSIM_BUILD_TESTS=OFF -DROTORSIM_BUILD_BENCH=OFF >/dev/null
