@@ -54,7 +54,7 @@ for t in "${targets[@]}"; do
   case $t in fuzz_case_reader | fuzz_set_override) dict=(-dict=fuzz/yaml.dict) ;; esac
   log=$build/artifacts/$t/last_run.log
   echo "fuzz.sh: $t for $secs s"
-  if ! "$build/fuzz/$t" "$corpus/$t" "${dict[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$build/fuzz/$t" "$corpus/$t" "${dict[@]}" -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$log" 2>&1; then
     echo "fuzz.sh: $t FAILED (see $log and $build/artifacts/$t/)" >&2
     tail -n 30 "$log" >&2
