@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <unordered_map>
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/core/text.hpp"
@@ -259,6 +260,35 @@ private:
   std::vector<YAML::Node> ancestors_;
 };
 
+// The size of the node graph once aliases are expanded, memoised on each collection's source offset (an
+// alias is the node it names, at the same offset): an alias bomb is refused in time linear in the text,
+// before the conversion walks the expansion. A cycle or a depth beyond kMaxDepth counts once here; the
+// converter reports it. `over` gets the position of the first (innermost) collection past the budget.
+std::size_t expandedSize(const YAML::Node& n, std::unordered_map<std::size_t, std::size_t>& memo, int depth,
+                         YAML::Mark& over) {
+  if (!n.IsSequence() && !n.IsMap()) return 1;
+  if (depth > kMaxDepth) return 1;
+  const YAML::Mark m = n.Mark();
+  const bool keyed = m.pos >= 0;
+  if (keyed) {
+    const auto it = memo.find(static_cast<std::size_t>(m.pos));
+    if (it != memo.end()) return it->second;
+    memo[static_cast<std::size_t>(m.pos)] = 1;  // in progress: a cycle counts once
+  }
+  std::size_t size = 1;
+  if (n.IsSequence()) {
+    for (const auto& item : n)
+      if ((size += expandedSize(item, memo, depth + 1, over)) > kMaxNodes) break;
+  } else {
+    for (const auto& kv : n)
+      if ((size += 1 + expandedSize(kv.second, memo, depth + 1, over)) > kMaxNodes) break;
+  }
+  size = std::min(size, kMaxNodes + 1);
+  if (size > kMaxNodes && over.pos < 0) over = m;
+  if (keyed) memo[static_cast<std::size_t>(m.pos)] = size;
+  return size;
+}
+
 // YAML text to Tree with the limits and yaml-cpp's exceptions turned into InputErrors.
 Tree load(const std::string& text, const std::string& file, bool from_set, const std::string& path) {
   Pos origin;
@@ -267,6 +297,17 @@ Tree load(const std::string& text, const std::string& file, bool from_set, const
   try {
     const YAML::Node root = YAML::Load(text);
     Pos top{1, 1, from_set};
+    std::unordered_map<std::size_t, std::size_t> memo;
+    YAML::Mark over = YAML::Mark::null_mark();
+    if (expandedSize(root, memo, 0, over) > kMaxNodes) {
+      Pos p = from_set
+                  ? origin
+                  : Pos{over.line >= 0 ? over.line + 1 : 1, over.column >= 0 ? over.column + 1 : 1, false};
+      fail(file, p, path,
+           "the document expands to more than " + std::to_string(kMaxNodes) +
+               " nodes (an alias repeats all it names)",
+           "at most " + std::to_string(kMaxNodes) + " values after alias expansion");
+    }
     return Converter(file, from_set, origin).convert(root, path, top);
   } catch (const YAML::Exception& e) {
     if (from_set)

@@ -155,13 +155,15 @@ TEST_CASE("hostile input: alias cycles, alias bombs and deep nesting are refused
     CHECK_THAT(e.message(), Contains("recursive alias"));
     CHECK(std::string(e.what()).find('\n') == std::string::npos);
   }
-  SECTION("the ten-line alias bomb, quickly and without the memory") {
-    const auto t0 = std::chrono::steady_clock::now();
+  SECTION("the ten-line alias bomb, refused before it is expanded") {
+    // was: no answer in 60 s, 24 GB. The expanded size is counted on the alias graph (memoised), so the
+    // refusal points at the innermost list past the budget, l5 (9^6 = 531441 scalars), not at a node deep
+    // inside a partial expansion.
     const InputError e = errorOf([] { readCaseText(aliasBomb(), "bomb.yaml"); });
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     checkShape(e, "bomb.yaml");
     CHECK_THAT(e.message(), Contains("expands to more than 200000 nodes"));
-    CHECK(s < 10.0);  // was: no answer in 60 s, 24 GB
+    CHECK(e.line() == 7);
+    CHECK(e.column() == 5);  // yaml-cpp marks an anchored node at its anchor
   }
   SECTION("the alias bomb through --set") {
     std::string v = "{a: &a [x, x, x, x, x, x, x, x], ";
