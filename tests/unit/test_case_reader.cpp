@@ -11,8 +11,10 @@
 #include <sstream>
 #include <string>
 
+#include "input_error_of.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/io/resolved_case_writer.hpp"
+#include "scratch_dir.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR
 #error "ROTORSIM_SOURCE_DIR must name the project's source directory"
@@ -29,38 +31,11 @@ namespace {
 
 const double kPi = std::numbers::pi;
 
-/// A scratch folder of its own for one test case.
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    static std::atomic<int> counter{0};
-    std::random_device rd;
-    dir = fs::path(ROTORSIM_TEST_OUTPUT_DIR) / "case_reader" /
-          ("t" + std::to_string(rd()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+struct Scratch : rotorsim::test::ScratchDir {
+  Scratch() : ScratchDir("case_reader") {}
 };
 
-/// The InputError that `f` throws (the test fails if it throws nothing).
-template <class F>
-InputError errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("no InputError was thrown");
-  throw std::logic_error("unreachable");
-}
+using rotorsim::test::errorOf;
 
 /// A valid minimal case; the line numbers below refer to it.
 const std::string kBase =

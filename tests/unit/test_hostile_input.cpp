@@ -12,11 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include "input_error_of.hpp"
+#include "output_files.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/core/text.hpp"
 #include "rotorsim/io/airfoil_files.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/io/csv_table.hpp"
+#include "scratch_dir.hpp"
 
 #ifndef ROTORSIM_SOURCE_DIR
 #error "ROTORSIM_SOURCE_DIR must name the project's source directory"
@@ -34,43 +37,13 @@ namespace {
 
 const fs::path kSource = ROTORSIM_SOURCE_DIR;
 
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    static std::atomic<int> counter{0};
-    std::random_device rd;
-    dir = fs::path(ROTORSIM_TEST_OUTPUT_DIR) / "hostile_input" /
-          ("t" + std::to_string(rd()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p.string();
-  }
+struct Scratch : rotorsim::test::ScratchDir {
+  Scratch() : ScratchDir("hostile_input") {}
 };
 
-template <class F>
-InputError errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("no InputError was thrown");
-  throw std::logic_error("unreachable");
-}
+using rotorsim::test::errorOf;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rotorsim::test::slurp;
 
 /// The error contract: one line of printable text, "FILE:LINE:COL: error: " then a non-empty message.
 void checkShape(const InputError& e, const std::string& file) {
