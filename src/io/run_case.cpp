@@ -78,8 +78,11 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, const RunOpt
   CaseSpec resolved = spec;  // with the structural damping μ a modal target resolved to
   if (analysis) resolved.rotor.blade.structural_damping = analysis->model().rotor.blade.structural_damping;
   // Messages name the folder the results end in, not the staging folder they are written in.
-  for (std::size_t at; (at = res.reason.find(tx.stagingDir())) != std::string::npos;)
-    res.reason.replace(at, tx.stagingDir().size(), tx.finalDir());
+  const auto nameFinalFolder = [&](std::string& text) {
+    for (std::size_t at; (at = text.find(tx.stagingDir())) != std::string::npos;)
+      text.replace(at, tx.stagingDir().size(), tx.finalDir());
+  };
+  nameFinalFolder(res.reason);
   try {
     folder.finish(resolved, res);
   } catch (const std::exception& e) {  // a full disk: say so, and keep run.yaml truthful if it can be written
@@ -87,8 +90,7 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, const RunOpt
       res.reason = std::string(e.what()) + (res.reason.empty() ? "" : " (after: " + res.reason + ")");
     res.ok = false;
     res.interrupted = false;
-    for (std::size_t at; (at = res.reason.find(tx.stagingDir())) != std::string::npos;)
-      res.reason.replace(at, tx.stagingDir().size(), tx.finalDir());
+    nameFinalFolder(res.reason);
     try {
       folder.writeRunYamlOnly(resolved, res);
     } catch (const std::exception&) {
