@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "input_error_of.hpp"
 #include "rotorsim/aero/airfoil_table.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/io/airfoil_files.hpp"
@@ -55,16 +56,8 @@ std::string scratchFile(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-/// The InputError thrown by f (the test fails if none is thrown).
-InputError inputError(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  FAIL("no InputError thrown");
-  throw std::logic_error("unreachable");
-}
+/// The InputError thrown by f (the test fails if none is thrown): tests/support/input_error_of.hpp.
+InputError inputError(const std::function<void()>& f) { return rotorsim::test::errorOf(f); }
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
