@@ -15,6 +15,7 @@ option(ROTORSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(ROTORSIM_BUILD_TESTS "Build the Catch2 tests and register them with ctest" ON)
 option(ROTORSIM_BUILD_BENCH "Build bench/ (run on demand with the 'bench' target, never under ctest)" ON)
 option(ROTORSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; docs/fuzzing.md)" OFF)
+option(ROTORSIM_PYTHON "Build the Python package (pybind11 extension, python/; docs/python.md)" ON)
 
 # The fuzz build (its own build directory, clang) builds only the readers and the fuzz targets, which need
 # Eigen and yaml-cpp alone (SUNDIALS' CMake config wants OpenMP, which Debian's clang lacks).
@@ -59,6 +60,8 @@ endif()
 include(GNUInstallDirs)
 file(GLOB_RECURSE ROTORSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rotorsim_lib STATIC ${ROTORSIM_SOURCES})
+# Position-independent, so that the Python extension module (a shared object) links the same library.
+set_target_properties(rotorsim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(rotorsim::rotorsim ALIAS rotorsim_lib)
 target_include_directories(rotorsim_lib SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
 set_target_properties(rotorsim_lib PROPERTIES OUTPUT_NAME rotorsim EXPORT_NAME rotorsim)
@@ -101,6 +104,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfigVersion.cmake
   cmake/FindSuiteSparse.cmake DESTINATION ${ROTORSIM_INSTALL_CMAKEDIR})
+
+# The Python package: build/python/rotorsim (the package sources of python/rotorsim and the extension
+# _rotorsim), importable with PYTHONPATH=build/python. Not with the sanitizers (the interpreter is not
+# instrumented). Before tests/, which registers the pytest files (label python).
+if(ROTORSIM_PYTHON AND NOT ROTORSIM_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 # ---- Tests and benchmarks ---------------------------------------------------------------------------------
 if(ROTORSIM_BUILD_TESTS)

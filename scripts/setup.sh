@@ -17,6 +17,8 @@
 # -D arguments go to cmake (they stay in the build directory's cache). Environment:
 #   ROTORSIM_BUILD_DIR  build directory (default: build)       JOBS  parallel build jobs (default: 2)
 #   ROTORSIM_SKIP_APT=1 do not check or install Debian packages
+#   ROTORSIM_VENV       the Python venv (default: .venv; made with --system-site-packages, pip adds pyarrow)
+# -DROTORSIM_PYTHON=OFF (or -DROTORSIM_SANITIZE=ON) builds without the Python package, its packages and venv.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,6 +26,11 @@ cd "$root"
 
 # Everything the build and the tests need, from Debian's own packages (see README.md).
 packages=(g++ make cmake libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev libyaml-cpp-dev catch2)
+# The Python package (python/, docs/python.md): pybind11 for Debian's python3 and its numpy, pandas,
+# matplotlib, Dask and pytest; python3-venv for the project's venv (.venv), which adds pyarrow from PyPI for
+# the sweeps' Parquet tables (Debian 12 has no pyarrow).
+python_packages=(pybind11-dev python3-dev python3-venv python3-numpy python3-pandas python3-matplotlib python3-yaml
+  python3-dask python3-distributed python3-pytest)
 default_case=cases/seed_rotating_beam.yaml
 build_dir=${ROTORSIM_BUILD_DIR:-build}
 jobs=${JOBS:-2}
@@ -34,6 +41,7 @@ log() { printf '[setup] %s\n' "$*" >&2; }
 install_packages() {
   [[ ${ROTORSIM_SKIP_APT:-0} == 1 ]] && return 0
   [[ $cmd == work-precision ]] && packages+=(python3-matplotlib)
+  want_python && packages+=("${python_packages[@]}")
   local missing=() p
   for p in "${packages[@]}"; do
     dpkg-query -W -f='${db:Status-Status}\n' "$p" 2>/dev/null | grep -qx installed || missing+=("$p")
@@ -53,7 +61,34 @@ install_packages() {
   "${sudo[@]}" apt-get install -y --no-install-recommends "${packages[@]}"
 }
 
+want_python() {
+  [[ $cmd != deps || ${ROTORSIM_PYTHON:-1} == 1 ]] || return 1
+  local a
+  for a in "${cmake_args[@]}"; do
+    [[ $a == -DROTORSIM_PYTHON=OFF || $a == -DROTORSIM_SANITIZE=ON ]] && return 1
+  done
+  return 0
+}
+
+# The project's venv: Debian's python3 with its packages (--system-site-packages) plus pyarrow (Parquet);
+# pinned below 19, the last series that runs with Debian's numpy 1.24.
+python_env() {
+  want_python || return 0
+  local venv=${ROTORSIM_VENV:-$root/.venv}
+  if [[ ! -x $venv/bin/python ]]; then
+    log "making the Python venv $venv"
+    /usr/bin/python3 -m venv --system-site-packages "$venv"
+  fi
+  if ! "$venv/bin/python" -c 'import pyarrow' 2>/dev/null; then
+    log "installing pyarrow into $venv"
+    "$venv/bin/python" -m pip install --disable-pip-version-check -q 'pyarrow>=14,<19' ||
+      { log "pip could not install pyarrow (PyPI unreachable?): sweeps will write CSV only"; }
+  fi
+  cmake_args+=("-DPython_EXECUTABLE=$venv/bin/python")
+}
+
 configure() {
+  python_env
   log "configuring $build_dir"
   cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}"
 }

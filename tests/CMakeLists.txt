@@ -90,3 +90,18 @@ add_test(NAME install.consumer
     -DEXPECTED_VERSION=${PROJECT_VERSION}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS unit TIMEOUT ${ROTORSIM_TEST_TIMEOUT})
+
+# python: one ctest test per tests/python/test_*.py (pytest), with the build tree's package, the rotorsim
+# executable (ROTORSIM_EXE) and the source tree (ROTORSIM_SOURCE_DIR). Registered when the package is built.
+if(TARGET _rotorsim)
+  file(GLOB ROTORSIM_PYTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t IN LISTS ROTORSIM_PYTESTS)
+    get_filename_component(stem ${t} NAME_WE)
+    string(REGEX REPLACE "^test_" "" name ${stem})
+    add_test(NAME python.${name}
+      COMMAND ${ROTORSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+      WORKING_DIRECTORY ${ROTORSIM_TEST_OUTPUT_DIR})
+    set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT ${ROTORSIM_TEST_TIMEOUT}
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTORSIM_EXE=$<TARGET_FILE:rotorsim>;ROTORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROTORSIM_TEST_OUTPUT_DIR=${ROTORSIM_TEST_OUTPUT_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -2,7 +2,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -21,6 +23,9 @@ const char* kUsage =
     "  rotorsim run CASE.yaml [-o OUTDIR] [--set key.path=value ...] [--previous keep|replace|refuse]\n"
     "                                        run a case (OUTDIR: out/<case name>)\n"
     "  rotorsim check CASE.yaml [--set key.path=value ...]             validate only\n"
+    "  rotorsim plot OUTDIR [--format png|svg] [--dest DIR]           standard plots of an output folder\n"
+    "  rotorsim sweep SWEEP.yaml [-o OUTDIR] [--scheduler ADDRESS] [--workers N] [--serial]\n"
+    "                                        a parameter sweep on Dask (docs/python.md)\n"
     "  rotorsim --version | --help\n"
     "--previous: what happens to an earlier run's results in OUTDIR: keep (default: a complete one is moved\n"
     "  to OUTDIR.previous), replace (deleted), refuse (exit 2 before any work)\n"
@@ -45,6 +50,32 @@ void installSignalHandlers() {
   signal(SIGPIPE, SIG_IGN);
 }
 
+/// `plot` and `sweep` are the Python package's (python/rotorsim): run `python -m rotorsim CMD ARGS...` with
+/// the interpreter the package was built for and the build tree's package first on PYTHONPATH.
+int runPython(const std::vector<std::string>& args) {
+#ifdef ROTORSIM_PYTHON_EXECUTABLE
+  std::error_code ec;
+  if (std::filesystem::is_directory(ROTORSIM_PYTHON_DIR "/rotorsim", ec)) {
+    const char* old = std::getenv("PYTHONPATH");
+    const std::string path = std::string(ROTORSIM_PYTHON_DIR) + (old && *old ? std::string(":") + old : "");
+    setenv("PYTHONPATH", path.c_str(), 1);
+  }
+  std::vector<std::string> argv_s = {ROTORSIM_PYTHON_EXECUTABLE, "-m", "rotorsim"};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(ROTORSIM_PYTHON_EXECUTABLE, argv.data());
+  std::fprintf(stderr, "rotorsim: error: %s: cannot run %s: %s\n", args[0].c_str(), ROTORSIM_PYTHON_EXECUTABLE,
+               std::strerror(errno));
+  return 2;
+#else
+  std::fprintf(stderr, "rotorsim: error: %s: this rotorsim was built without the Python package "
+                       "(-DROTORSIM_PYTHON=ON)\n", args[0].c_str());
+  return 2;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,6 +91,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string cmd = args[0];
+  if (cmd == "plot" || cmd == "sweep") return runPython(args);
   if (cmd != "run" && cmd != "check") return usageError("unknown command '" + cmd + "'");
   std::string case_file, outdir;
   std::vector<std::string> sets;
