@@ -117,7 +117,7 @@ class Case:
     def analysis(self) -> "Analysis":
         return Analysis(self)
 
-    def run(self, outdir: Union[str, os.PathLike], previous: str = "keep", progress: bool = False) -> dict:
+    def run(self, outdir: Union[str, os.PathLike], previous: str = "keep", progress: Optional[bool] = None) -> dict:
         """The CLI's `run` into outdir (see run_case)."""
         return run_case(self, outdir, previous, progress)
 
@@ -125,14 +125,16 @@ class Case:
         return f"<rotorsim.Case {self.name!r} ({self.analysis_type}) from {self.file}>"
 
 
-ProgressCallback = Optional[Callable[[dict], Optional[bool]]]
+ProgressCallback = Union[None, bool, Callable[[dict], Optional[bool]]]
 
 
 class Analysis:
     """The analyses of a case's rotor model. Each solve releases the GIL; `progress`, if given, is called
     with a dict (kind: step | revolution | trim_iteration, step, time_s, fraction, revolution, solution,
-    CT_over_sigma, beta1c_deg, beta1s_deg) and stops the analysis by returning False. Ctrl-C stops it at the
-    end of the current step and raises KeyboardInterrupt."""
+    CT_over_sigma, beta1c_deg, beta1s_deg, state_change, tol_state; a trim iteration adds trim_iteration,
+    trim_residual and trim_errors {target: achieved - target}) and stops the analysis by returning False;
+    progress=True shows it on the terminal (rotorsim.progress.TerminalProgress, quiet when stderr is not a
+    terminal). Ctrl-C stops the solve at the end of the current step and raises KeyboardInterrupt."""
 
     def __init__(self, case: Union[Case, str, os.PathLike]):
         if not isinstance(case, Case):
@@ -140,27 +142,42 @@ class Analysis:
         self.case = case
         self._core = _core.Analysis(case._core)
 
+    def _progress(self, progress):
+        if progress is True:
+            from .progress import TerminalProgress
+
+            return TerminalProgress(self.case.name)
+        return progress or None
+
+    def _call(self, method, *args, progress=None) -> "Result":
+        cb = self._progress(progress)
+        try:
+            return Result(method(*args, cb), self.case)
+        finally:
+            if hasattr(cb, "close"):
+                cb.close()
+
     def steady(self) -> "Result":
         return Result(self._core.steady(), self.case)
 
     def march(self, t_end_s: Optional[float] = None, progress: ProgressCallback = None) -> "Result":
-        return Result(self._core.march(t_end_s, progress), self.case)
+        return self._call(self._core.march, t_end_s, progress=progress)
 
     def march_revolutions(self, revolutions: float, progress: ProgressCallback = None) -> "Result":
-        return Result(self._core.march_revolutions(revolutions, progress), self.case)
+        return self._call(self._core.march_revolutions, revolutions, progress=progress)
 
     def periodic(self, progress: ProgressCallback = None) -> "Result":
-        return Result(self._core.periodic(progress), self.case)
+        return self._call(self._core.periodic, progress=progress)
 
     def trim(self, progress: ProgressCallback = None) -> "Result":
-        return Result(self._core.trim(progress), self.case)
+        return self._call(self._core.trim, progress=progress)
 
     def modes(self) -> "Result":
         return Result(self._core.modes(), self.case)
 
     def run(self, progress: ProgressCallback = None) -> "Result":
         """The analysis the case names (analysis.type)."""
-        return Result(self._core.run(progress), self.case)
+        return self._call(self._core.run, progress=progress)
 
 
 _HARMONIC_COLUMNS = ["quantity", "blade", "n", "cos", "sin", "amplitude", "phase_deg"]
@@ -253,14 +270,19 @@ def load_case(path: Union[str, os.PathLike], overrides: Overrides = None) -> Cas
 
 
 def run_case(case: Union[Case, str, os.PathLike], outdir: Union[str, os.PathLike], previous: str = "keep",
-             progress: bool = False) -> dict:
+             progress: Optional[bool] = None) -> dict:
     """The CLI's `run`: the case's analysis, its results written to outdir as one transaction (run.yaml
     `running`, then complete, failed or interrupted; the folder renamed into place). previous: keep (a
     complete earlier result is moved to OUTDIR.previous), replace or refuse. Returns the run's summary (ok,
     status, exit_code, reason, results_dir, warnings, wall_time_s ...). Raises OutputFolderError before any
-    work if the folder cannot be used; a failed solve is ok False, never an exception."""
+    work if the folder cannot be used; a failed solve is ok False, never an exception. progress: shown on
+    stderr as the CLI shows it (default: when stderr is a terminal)."""
     if not isinstance(case, Case):
         case = Case.from_file(case)
+    if progress is None:
+        import sys
+
+        progress = sys.stderr.isatty()
     return _core.run_case(case._core, os.fspath(outdir), previous, progress)
 
 

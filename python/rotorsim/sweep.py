@@ -212,7 +212,7 @@ def run_one(base: str, common: dict, overrides: dict, outdir: str, row_path: str
     row: dict = {"status": "failed", "reason": "", "exit_code": 2}
     try:
         case = _api.Case.from_file(base, {**common, **overrides})
-        s = _api.run_case(case, outdir, previous="replace")
+        s = _api.run_case(case, outdir, previous="replace", progress=False)
         row.update(status=s["status"], reason=s["reason"], exit_code=s["exit_code"])
         row["warnings"] = "; ".join(s["warnings"])
         row.update(_summary_row(s["results_dir"]))
@@ -312,6 +312,9 @@ def write_results(spec: SweepSpec) -> list[str]:
         print(f"{spec.file}: warning: pyarrow is not installed: results.parquet not written", file=sys.stderr)
         return paths
     pq = os.path.join(spec.output, "results.parquet")
+    for c in df.columns:  # Parquet columns have one type: a column of mixed values (a list sweep) as text
+        if df[c].dtype == object and len({type(v) for v in df[c] if v is not None}) > 1:
+            df[c] = [None if v is None else str(v) for v in df[c]]
     df.to_parquet(pq + ".tmp", index=False)
     os.replace(pq + ".tmp", pq)
     paths.append(pq)

@@ -200,6 +200,16 @@ struct PythonObserver {
       d["CT_over_sigma"] = p.CT_over_sigma;
       d["beta1c_deg"] = p.beta1c_deg;
       d["beta1s_deg"] = p.beta1s_deg;
+      d["state_change"] = p.state_change;
+      d["tol_state"] = p.tol_state;
+      if (p.kind == AnalysisProgress::Kind::TrimIteration) {
+        d["trim_iteration"] = p.trim_iteration;
+        d["trim_residual"] = p.trim_residual;
+        py::dict errors;
+        for (std::size_t i = 0; i < p.trim_targets.size() && i < p.trim_errors.size(); ++i)
+          errors[py::str(p.trim_targets[i])] = p.trim_errors[i];
+        d["trim_errors"] = errors;
+      }
       try {
         py::object keep = progress(d);
         return keep.is_none() || keep.cast<bool>();

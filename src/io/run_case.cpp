@@ -46,9 +46,20 @@ RunSummary runCase(const CaseSpec& spec, const std::string& outdir, const RunOpt
           std::fprintf(stderr, "\r%s: t = %.4f s (%ld%%)", spec.name.c_str(), p.time_s, pct);
         last_pct = pct;
       }
+    } else if (show_progress && p.kind == AnalysisProgress::Kind::Revolution) {
+      // one line, rewritten: the revolution and its residual against the periodic tolerance
+      std::fprintf(stderr,
+                   "\r%s: revolution %d (periodic solution %d): state change %.2e (tol %.1e), CT/sigma %.6f, "
+                   "beta1c %.4f, beta1s %.4f deg  ",
+                   spec.name.c_str(), p.revolution, p.solution, p.state_change, p.tol_state, p.CT_over_sigma,
+                   p.beta1c_deg, p.beta1s_deg);
     } else if (show_progress) {
-      std::fprintf(stderr, "\r%s: solution %d, revolution %d: CT/sigma %.6f, beta1c %.4f, beta1s %.4f deg  ",
-                   spec.name.c_str(), p.solution, p.revolution, p.CT_over_sigma, p.beta1c_deg, p.beta1s_deg);
+      // a line of its own per trim iteration: the target errors that remain
+      std::fprintf(stderr, "\r%s: trim iteration %d after %d revolutions: max |error|/tol %.3g (errors",
+                   spec.name.c_str(), p.trim_iteration, p.revolution, p.trim_residual);
+      for (std::size_t i = 0; i < p.trim_errors.size() && i < p.trim_targets.size(); ++i)
+        std::fprintf(stderr, " %s %+.3g", p.trim_targets[i].c_str(), p.trim_errors[i]);
+      std::fprintf(stderr, ")%40s\n", "");
     }
     return !interruptRequested();
   };

@@ -197,6 +197,7 @@ inline AnalysisProgress revolutionProgress(AnalysisProgress::Kind kind, const Ro
   p.CT_over_sigma = o.CT_over_sigma;
   p.beta1c_deg = o.beta1c / kDeg;
   p.beta1s_deg = o.beta1s / kDeg;
+  p.state_change = o.state_change;
   p.result = &res;
   return p;
 }

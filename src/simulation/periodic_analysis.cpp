@@ -268,8 +268,9 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
     revs.append({double(rev_count), march.time(), double(solution), o.CT_over_sigma, o.beta0 / kDeg,
                  o.beta1c / kDeg, o.beta1s / kDeg, o.state_change});
     if (observe) {
-      const AnalysisProgress p =
+      AnalysisProgress p =
           revolutionProgress(AnalysisProgress::Kind::Revolution, march, rev_count, solution, o, res);
+      p.tol_state = popt.tol_state;
       if (!observe(p) && !stopped) {
         stopped = true;
         throw std::runtime_error("stopped by the observer after revolution " + std::to_string(rev_count));
@@ -314,8 +315,16 @@ AnalysisResult periodicAnalysis(const RotorModel& model, const AnalysisSettings&
         trim_table.append(v.data());
         ++solution;
         if (observe) {
-          const AnalysisProgress pr = revolutionProgress(AnalysisProgress::Kind::TrimIteration, march,
-                                                         rev_count, solution, p.last, res);
+          AnalysisProgress pr = revolutionProgress(AnalysisProgress::Kind::TrimIteration, march, rev_count,
+                                                   solution, p.last, res);
+          pr.tol_state = popt.tol_state;
+          pr.trim_iteration = it.iteration;
+          pr.trim_residual = it.residual_norm;
+          for (std::size_t i = 0; i < nt && i < static_cast<std::size_t>(it.achieved.size()); ++i) {
+            pr.trim_targets.emplace_back(targetName(ts.targets[i]));
+            pr.trim_errors.push_back((it.achieved(static_cast<Eigen::Index>(i)) - ts.target_values[i]) *
+                                     targetDisplay(ts.targets[i]));
+          }
           if (!observe(pr))
             throw std::runtime_error("stopped by the observer after trim iteration " +
                                      std::to_string(it.iteration));

@@ -239,3 +239,57 @@ def test_type_stubs_name_what_the_module_has():
     for name in names:
         assert hasattr(_rotorsim, name), name
     assert _rotorsim.Analysis.trim.__doc__ is not None
+
+
+def run_on_pty(args):
+    """Run with stderr on a pseudo-terminal; return (exit code, what the terminal showed)."""
+    import pty
+
+    master, slave = pty.openpty()
+    p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=slave, stdin=subprocess.DEVNULL)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            b = os.read(master, 65536)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not b:
+            break
+        chunks.append(b)
+    os.close(master)
+    return p.wait(), b"".join(chunks).decode(errors="replace")
+
+
+def test_progress_on_a_terminal_and_quiet_otherwise(tmp_path):
+    case = case_path("seed_rotor_hover_trim")
+    rc, shown = run_on_pty([EXE, "run", case, "-o", str(tmp_path / "tty")])
+    assert rc == 0
+    lines = [ln for ln in shown.replace("\r", "\n").splitlines() if ln.strip()]
+    revs = [ln for ln in lines if ": revolution " in ln]
+    trims = [ln for ln in lines if ": trim iteration " in ln]
+    assert revs and trims
+    assert "state change" in revs[-1] and "(tol 1.0e-04)" in revs[-1]
+    assert "CT_over_sigma" in trims[-1] and "max |error|/tol" in trims[-1]
+    # the last trim line's error is the trim's own final error (trim.csv)
+    trim = read_csv(tmp_path / "tty" / "trim.csv")
+    last = trim.iloc[-1]
+    assert f"max |error|/tol {last['residual_norm']:.3g}" in trims[-1]
+    p = subprocess.run([EXE, "run", case, "-o", str(tmp_path / "pipe")], capture_output=True, text=True)
+    assert p.returncode == 0 and "revolution" not in p.stderr and "\r" not in p.stderr
+
+    import io
+
+    from rotorsim.progress import TerminalProgress
+
+    buf = io.StringIO()
+    shown_py = TerminalProgress("hover", buf, enabled=True)
+    res = rotorsim.Case.from_file(case).analysis().trim(progress=shown_py)
+    assert res.ok
+    text = buf.getvalue()
+    assert "hover: revolution 1 (periodic solution 1): state change" in text
+    assert text.count("trim iteration") == res.trim["iterations"] + 1  # the start point is iteration 0
+    quiet = io.StringIO()
+    rotorsim.Case.from_file(case_path("static_tip_load_elastica")).analysis().run(
+        progress=TerminalProgress("x", quiet))
+    assert quiet.getvalue() == ""

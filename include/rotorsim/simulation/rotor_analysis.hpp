@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "rotorsim/simulation/analysis_result.hpp"
 #include "rotorsim/simulation/rotor_model.hpp"
@@ -29,8 +31,14 @@ struct AnalysisProgress {
   int revolution = 0;     // revolutions marched in all (Revolution, TrimIteration)
   int solution = 0;       // periodic solution number (trim: accepted points; FD solutions share it)
   double CT_over_sigma = 0, beta1c_deg = 0, beta1s_deg = 0;  // of the last revolution
-  const Eigen::VectorXd* x = nullptr;                        // Step: the converged state (all blades)
-  const Eigen::VectorXd* xdot = nullptr;                     // Step: its rate, from the integrator's formula
+  double state_change = 0;  // Revolution: the revolution's residual ‖ΔX/scale‖_∞ (periodic convergence)
+  double tol_state = 0;     // … and the periodic tolerance it is tested against
+  int trim_iteration = 0;   // TrimIteration: the accepted iteration
+  double trim_residual = 0;               // … and max |achieved − target| / tol over the targets
+  std::vector<std::string> trim_targets;  // … the targets' names (CT_over_sigma, beta_1c_deg, beta_1s_deg)
+  std::vector<double> trim_errors;        // … achieved − target of each, in the unit of its name
+  const Eigen::VectorXd* x = nullptr;     // Step: the converged state (all blades)
+  const Eigen::VectorXd* xdot = nullptr;  // Step: its rate, from the integrator's formula
   const AnalysisResult* result = nullptr;
 };
 /// Return false to stop (the result then says why: stopped by the observer).

@@ -1,0 +1,44 @@
+# Test base case of the Python sweeps (tests/python/test_sweep.py): cases/seed_rotor_hover_trim.yaml's
+# rotor at a fixed collective (swept by the tests), periodic response at 120 steps per revolution (cheap:
+# the sweeps run it about 60 times). Not a case of its own: its properties are those of the seed rotor.
+schema_version: 1
+name: hover_periodic
+analysis:
+  type: periodic
+  steps_per_rev: 120
+  initial_state: steady
+flight: {air_density_kg_m3: 1.225, speed_of_sound_m_s: 340.3, advance_ratio: 0.0, shaft_angle_deg: 0.0}
+rotor:
+  blades: 4
+  radius_m: 1.129
+  omega_rad_s: 199.38
+  root:
+    type: articulated
+    hinges:
+      - {type: flap, radius_m: 0.06}
+      - {type: lag, radius_m: 0.06, damper_Nms_per_rad: 5.0}
+      - {type: pitch, radius_m: 0.07}
+  control:
+    pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
+    pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
+    swashplate: {phase_deg: 0.0}
+    controls: {collective_deg: 6.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
+  aero:
+    chord_m: 0.06
+    airfoil: {linear: {cl_alpha_per_rad: 5.73, alpha0_deg: 0.0, cd0: 0.01, cm0: 0.0}}
+    aero_centre_offset_m: 0.0
+    root_cutout_m: 0.2
+    tip_loss: prandtl
+    pitch_rate_terms: true
+  inflow: {model: uniform}
+  blade:
+    root_radius_m: 0.08
+    elements: 10
+    sections:
+      - r_m: 0.08
+        stiffness_diag: [3.0e6, 1.0e20, 1.0e20, 60.0, 20.0, 400.0]
+        mass_per_length_kg_m: 0.40
+        inertia_diag: [5.76e-5, 3.6e-6, 5.4e-5]
+output:
+  stations_r_over_R: [0.7]
+  every: 10
