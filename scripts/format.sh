@@ -20,7 +20,7 @@ if ! command -v "$clang_format" >/dev/null; then
 fi
 
 dirs=()
-for d in include src apps tests bench fuzz; do [[ -d $d ]] && dirs+=("$d"); done
+for d in include src apps tests bench fuzz python/src; do [[ -d $d ]] && dirs+=("$d"); done
 files=()
 if ((${#dirs[@]})); then
   mapfile -d '' files < <(find "${dirs[@]}" -type f \( -name '*.hpp' -o -name '*.h' -o -name '*.cpp' \) -print0 | sort -z)

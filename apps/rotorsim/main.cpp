@@ -66,12 +66,14 @@ int runPython(const std::vector<std::string>& args) {
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   execv(ROTORSIM_PYTHON_EXECUTABLE, argv.data());
-  std::fprintf(stderr, "rotorsim: error: %s: cannot run %s: %s\n", args[0].c_str(), ROTORSIM_PYTHON_EXECUTABLE,
-               std::strerror(errno));
+  std::fprintf(stderr, "rotorsim: error: %s: cannot run %s: %s\n", args[0].c_str(),
+               ROTORSIM_PYTHON_EXECUTABLE, std::strerror(errno));
   return 2;
 #else
-  std::fprintf(stderr, "rotorsim: error: %s: this rotorsim was built without the Python package "
-                       "(-DROTORSIM_PYTHON=ON)\n", args[0].c_str());
+  std::fprintf(stderr,
+               "rotorsim: error: %s: this rotorsim was built without the Python package "
+               "(-DROTORSIM_PYTHON=ON)\n",
+               args[0].c_str());
   return 2;
 #endif
 }

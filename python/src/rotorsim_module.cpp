@@ -191,7 +191,9 @@ struct PythonObserver {
       if (step && p.fraction - last_fraction < 0.01 && p.fraction < 1.0) return true;
       if (step) last_fraction = p.fraction;
       py::dict d;
-      d["kind"] = step ? "step" : p.kind == AnalysisProgress::Kind::Revolution ? "revolution" : "trim_iteration";
+      d["kind"] = step                                           ? "step"
+                  : p.kind == AnalysisProgress::Kind::Revolution ? "revolution"
+                                                                 : "trim_iteration";
       d["step"] = p.step;
       d["time_s"] = p.time_s;
       d["fraction"] = p.fraction;
@@ -231,7 +233,8 @@ struct PythonObserver {
 
 class PyAnalysis {
 public:
-  PyAnalysis(const CaseSpec& spec) : spec_(spec), analysis_(RotorModel::fromCase(spec), AnalysisSettings::fromCase(spec)) {}
+  PyAnalysis(const CaseSpec& spec)
+      : spec_(spec), analysis_(RotorModel::fromCase(spec), AnalysisSettings::fromCase(spec)) {}
 
   template <class F>
   AnalysisResult call(py::object progress, F&& f) {
@@ -285,7 +288,9 @@ PYBIND11_MODULE(_rotorsim, m) {
   py::class_<CaseSpec>(m, "Case", "A read, validated and resolved case (SI units inside).")
       .def_static(
           "from_file",
-          [](const std::string& path, const std::vector<std::string>& overrides) { return readCase(path, overrides); },
+          [](const std::string& path, const std::vector<std::string>& overrides) {
+            return readCase(path, overrides);
+          },
           py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
           "Read a case file; overrides are the CLI's --set strings 'key.path=value'. Raises InputError.")
       .def_static(
@@ -298,12 +303,14 @@ PYBIND11_MODULE(_rotorsim, m) {
           "directory relative table paths are resolved against.")
       .def_property_readonly("name", [](const CaseSpec& c) { return c.name; })
       .def_property_readonly("file", [](const CaseSpec& c) { return c.file; })
-      .def_property_readonly("analysis_type", [](const CaseSpec& c) { return analysisTypeName(c.analysis.type); })
+      .def_property_readonly("analysis_type",
+                             [](const CaseSpec& c) { return analysisTypeName(c.analysis.type); })
       .def_property_readonly("blades", [](const CaseSpec& c) { return c.rotor.blades; })
       .def_property_readonly("omega_rad_s", [](const CaseSpec& c) { return c.rotor.omega_rad_s; })
       .def_property_readonly("radius_m", [](const CaseSpec& c) { return c.rotor.radius_m; })
       .def("__repr__", [](const CaseSpec& c) {
-        return "<rotorsim.Case " + c.name + " (" + analysisTypeName(c.analysis.type) + ") from " + c.file + ">";
+        return "<rotorsim.Case " + c.name + " (" + analysisTypeName(c.analysis.type) + ") from " + c.file +
+               ">";
       });
 
   py::class_<AnalysisResult>(m, "Result", "What an analysis returns: status, tables, summaries.")
@@ -314,16 +321,19 @@ PYBIND11_MODULE(_rotorsim, m) {
       .def_readonly("wall_time_s", &AnalysisResult::wall_time_s)
       .def_readonly("warnings", &AnalysisResult::warnings)
       .def_readonly("airfoil_tables", &AnalysisResult::airfoil_tables)
-      .def_property_readonly("status", [](const AnalysisResult& r) {
-        return r.ok ? "complete" : r.interrupted ? "interrupted" : "failed";
-      })
+      .def_property_readonly("status",
+                             [](const AnalysisResult& r) {
+                               return r.ok ? "complete" : r.interrupted ? "interrupted" : "failed";
+                             })
       .def_property_readonly("failure", &failureDict)
-      .def_property_readonly("statistics", [](const AnalysisResult& r) { return statisticsDict(r.statistics); })
-      .def_property_readonly("table_names", [](const AnalysisResult& r) {
-        std::vector<std::string> names;
-        for (const auto& t : r.channels.tables()) names.push_back(t.name());
-        return names;
-      })
+      .def_property_readonly("statistics",
+                             [](const AnalysisResult& r) { return statisticsDict(r.statistics); })
+      .def_property_readonly("table_names",
+                             [](const AnalysisResult& r) {
+                               std::vector<std::string> names;
+                               for (const auto& t : r.channels.tables()) names.push_back(t.name());
+                               return names;
+                             })
       .def(
           "columns", [](const AnalysisResult& r, const std::string& t) { return r.channels[t].columns(); },
           py::arg("table"))
@@ -349,10 +359,15 @@ PYBIND11_MODULE(_rotorsim, m) {
       .def_property_readonly("harmonics", &harmonicsList)
       .def_property_readonly("floquet", &floquetList);
 
-  py::class_<PyAnalysis>(m, "Analysis", "The analyses of a case's rotor model (simulation/rotor_analysis.hpp).")
+  py::class_<PyAnalysis>(m, "Analysis",
+                         "The analyses of a case's rotor model (simulation/rotor_analysis.hpp).")
       .def(py::init<const CaseSpec&>(), py::arg("case"))
-      .def("steady", [](PyAnalysis& a) { return a.call(py::none(), [&](const AnalysisObserver&) { return a.analysis().steady(); }); },
-           "The static solution in frame a (load stepping; coupled with the airloads).")
+      .def(
+          "steady",
+          [](PyAnalysis& a) {
+            return a.call(py::none(), [&](const AnalysisObserver&) { return a.analysis().steady(); });
+          },
+          "The static solution in frame a (load stepping; coupled with the airloads).")
       .def(
           "march",
           [](PyAnalysis& a, std::optional<double> t_end, py::object progress) {
@@ -365,9 +380,11 @@ PYBIND11_MODULE(_rotorsim, m) {
       .def(
           "march_revolutions",
           [](PyAnalysis& a, double revs, py::object progress) {
-            return a.call(progress, [&](const AnalysisObserver& o) { return a.analysis().marchRevolutions(revs, o); });
+            return a.call(progress,
+                          [&](const AnalysisObserver& o) { return a.analysis().marchRevolutions(revs, o); });
           },
-          py::arg("revolutions"), py::arg("progress") = py::none(), "The time march over a number of revolutions.")
+          py::arg("revolutions"), py::arg("progress") = py::none(),
+          "The time march over a number of revolutions.")
       .def(
           "periodic",
           [](PyAnalysis& a, py::object progress) {
@@ -379,9 +396,14 @@ PYBIND11_MODULE(_rotorsim, m) {
           [](PyAnalysis& a, py::object progress) {
             return a.call(progress, [&](const AnalysisObserver& o) { return a.analysis().trim(o); });
           },
-          py::arg("progress") = py::none(), "Jacobian wind-tunnel trim of the controls to the case's targets.")
-      .def("modes", [](PyAnalysis& a) { return a.call(py::none(), [&](const AnalysisObserver&) { return a.analysis().modes(); }); },
-           "Modes about the steady state, and the fan plot over the settings' spin rates.")
+          py::arg("progress") = py::none(),
+          "Jacobian wind-tunnel trim of the controls to the case's targets.")
+      .def(
+          "modes",
+          [](PyAnalysis& a) {
+            return a.call(py::none(), [&](const AnalysisObserver&) { return a.analysis().modes(); });
+          },
+          "Modes about the steady state, and the fan plot over the settings' spin rates.")
       .def(
           "run",
           [](PyAnalysis& a, py::object progress) {
