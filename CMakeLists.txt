@@ -120,4 +120,6 @@ endif()
 if(ROTORSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-add_subdirectory(examples)
+if(NOT SKBUILD)  # pip install . (pyproject.toml) builds the library and the extension only
+  add_subdirectory(examples)
+endif()

@@ -20,3 +20,13 @@ if(bench_targets)
 else()
   add_custom_target(bench COMMAND ${CMAKE_COMMAND} -E echo "bench/ has no *.cpp: nothing to run")
 endif()
+
+# bench_sweep.py (issue 14): a sweep's throughput against the cases run one after the other. Its own target:
+#   cmake --build build --target bench_sweep
+if(TARGET _rotorsim)
+  add_custom_target(bench_sweep
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ROTORSIM_EXE=$<TARGET_FILE:rotorsim>
+            ${ROTORSIM_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep.py
+    DEPENDS rotorsim _rotorsim WORKING_DIRECTORY ${PROJECT_BINARY_DIR} USES_TERMINAL
+    COMMENT "Sweep throughput (bench/bench_sweep.py)")
+endif()

@@ -40,7 +40,7 @@ log() { printf '[setup] %s\n' "$*" >&2; }
 
 install_packages() {
   [[ ${ROTORSIM_SKIP_APT:-0} == 1 ]] && return 0
-  [[ $cmd == work-precision ]] && packages+=(python3-matplotlib)
+  [[ $cmd == work-precision ]] && packages+=(python3-matplotlib python3-pandas python3-yaml)
   want_python && packages+=("${python_packages[@]}")
   local missing=() p
   for p in "${packages[@]}"; do

@@ -104,4 +104,11 @@ if(TARGET _rotorsim)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT ${ROTORSIM_TEST_TIMEOUT}
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROTORSIM_EXE=$<TARGET_FILE:rotorsim>;ROTORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ROTORSIM_TEST_OUTPUT_DIR=${ROTORSIM_TEST_OUTPUT_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # docs/tutorial.md's script, whole, into the build tree (its figures too: docs/figures is not touched)
+  add_test(NAME python.tutorial
+    COMMAND ${ROTORSIM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/tutorial/seed_rotor_tutorial.py
+            ${ROTORSIM_TEST_OUTPUT_DIR}/tutorial ${ROTORSIM_TEST_OUTPUT_DIR}/tutorial/figures
+    WORKING_DIRECTORY ${ROTORSIM_TEST_OUTPUT_DIR})
+  set_tests_properties(python.tutorial PROPERTIES LABELS python TIMEOUT ${ROTORSIM_TEST_TIMEOUT}
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -18,7 +18,7 @@ from typing import Dict, Iterator, Optional
 import pandas as pd
 import yaml
 
-__all__ = ["Output", "read_output", "NotAnOutputFolder"]
+__all__ = ["Output", "read_output", "load_run_yaml", "NotAnOutputFolder"]
 
 
 class _RunYamlLoader(yaml.SafeLoader):
@@ -32,6 +32,12 @@ class _RunYamlLoader(yaml.SafeLoader):
 _RunYamlLoader.add_implicit_resolver("tag:yaml.org,2002:float",
                                      re.compile(r"^[-+]?[0-9]+(?:\.[0-9]*)?[eE][-+]?[0-9]+$"),
                                      list("-+0123456789"))
+
+
+def load_run_yaml(path: "str | os.PathLike") -> dict:
+    """run.yaml (or any YAML file rotorsim writes) as a dict, its numbers as numbers (_RunYamlLoader)."""
+    with open(path, encoding="utf-8") as f:
+        return yaml.load(f, Loader=_RunYamlLoader) or {}
 
 
 class NotAnOutputFolder(FileNotFoundError):

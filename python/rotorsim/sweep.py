@@ -164,9 +164,10 @@ def _summary_row(outdir: str) -> dict:
     """The summary channels of a case from its output folder: run.yaml's periodic and trim figures, the
     mean rotor thrust and power over the output revolution (rotor.csv), the wall time."""
     row: dict = {}
+    from .output import load_run_yaml
+
     try:
-        with open(os.path.join(outdir, "run.yaml"), encoding="utf-8") as f:
-            run = yaml.safe_load(f) or {}
+        run = load_run_yaml(os.path.join(outdir, "run.yaml"))
     except OSError:
         return row
     stats = run.get("statistics") or {}

@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 import rotorsim
+from rotorsim.output import load_run_yaml
 from rotorsim import _rotorsim
 
 SRC = os.environ.get("ROTORSIM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -83,8 +84,7 @@ def test_python_tables_equal_cli_csv_to_the_last_bit(cli_and_python):
 
 def test_summaries_equal_run_yaml(cli_and_python):
     name, out, res = cli_and_python
-    with open(os.path.join(out, "run.yaml")) as f:
-        run = yaml.safe_load(f)
+    run = load_run_yaml(os.path.join(out, "run.yaml"))
     assert run["status"] == res.status
     if res.trim is not None:
         for k, v in res.trim["controls"].items():

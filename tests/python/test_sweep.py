@@ -14,10 +14,12 @@ import pytest
 import yaml
 
 from rotorsim import sweep
+from rotorsim.output import load_run_yaml
 
 SRC = os.environ.get("ROTORSIM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 EXE = os.environ.get("ROTORSIM_EXE", os.path.join(SRC, "build", "rotorsim"))
-BASE = os.path.join(SRC, "tests", "data", "python", "hover_periodic.yaml")
+BASE = os.path.join(SRC, "cases", "seed_rotor_hover_collective.yaml")
+CHEAP = "analysis.steps_per_rev=120"  # the sweeps run the case about 60 times
 TRIM = os.path.join(SRC, "cases", "seed_rotor_hover_trim.yaml")
 COLLECTIVES = [round(2.0 + 0.5 * i, 3) for i in range(20)]  # 2 ... 11.5 deg
 KEY = "rotor.control.controls.collective_deg"
@@ -31,7 +33,7 @@ def write_sweep(tmp_path, name, body):
 
 def collective_sweep(tmp_path, name="collective"):
     return write_sweep(tmp_path, name, {"base": BASE, "output": str(tmp_path / name),
-                                        "grid": {KEY: COLLECTIVES}})
+                                        "set": {"analysis.steps_per_rev": 120}, "grid": {KEY: COLLECTIVES}})
 
 
 def csv_files(d):
@@ -48,14 +50,14 @@ def test_collective_sweep_on_two_workers_equals_single_runs(tmp_path):
     assert len(set(df["pid"])) == 2  # two worker processes shared the cases
     for i, c in enumerate(COLLECTIVES):
         single = tmp_path / "single" / str(i)
-        p = subprocess.run([EXE, "run", BASE, "-o", str(single), "--set", f"{KEY}={c!r}"],
+        p = subprocess.run([EXE, "run", BASE, "-o", str(single), "--set", CHEAP, "--set", f"{KEY}={c!r}"],
                            capture_output=True, text=True)
         assert p.returncode == 0, p.stderr
         case_dir = tmp_path / "collective" / "cases" / sweep.case_id(i)
         assert csv_files(single) == csv_files(case_dir)
         for f in csv_files(single):
             assert (single / f).read_bytes() == (case_dir / f).read_bytes(), f"case {i} {f}"
-        run = yaml.safe_load((single / "run.yaml").read_text())
+        run = load_run_yaml(single / "run.yaml")
         assert df.loc[i, "CT_over_sigma"] == run["periodic"]["CT_over_sigma"]
         assert df.loc[i, "pitch_link_mean_N"] == run["periodic"]["pitch_link_force_N"]["mean"]
         power = pd.read_csv(single / "rotor.csv")["power_W"].mean()
@@ -103,7 +105,8 @@ def test_killed_sweep_resumes_with_only_the_missing_cases(tmp_path):
     # the resumed cases are the same as in an uninterrupted run: compare one with a single run
     i = int(sorted(new)[0][5:9])
     single = tmp_path / "single"
-    subprocess.run([EXE, "run", BASE, "-o", str(single), "--set", f"{KEY}={COLLECTIVES[i]!r}"], check=True,
+    subprocess.run([EXE, "run", BASE, "-o", str(single), "--set", CHEAP, "--set", f"{KEY}={COLLECTIVES[i]!r}"],
+                   check=True,
                    capture_output=True)
     for f in csv_files(single):
         assert (single / f).read_bytes() == (out / "cases" / sweep.case_id(i) / f).read_bytes(), f

@@ -1,11 +1,15 @@
-# Test base case of the Python sweeps (tests/python/test_sweep.py): cases/seed_rotor_hover_trim.yaml's
-# rotor at a fixed collective (swept by the tests), periodic response at 120 steps per revolution (cheap:
-# the sweeps run it about 60 times). Not a case of its own: its properties are those of the seed rotor.
+# The seed's small-scale articulated rotor in hover at a fixed collective: the periodic response (no trim),
+# the base case of the collective sweep cases/sweeps/hover_collective.yaml and of the Python tutorial
+# (docs/tutorial.md). Structure, control system and aerodynamics as cases/seed_rotor_hover_trim.yaml
+# (properties ASSUMED there, from cases/seed_rotor_hover_uniform_1p3deg.yaml: the paper gives only Table 2).
+# Collective 8 deg (near the trim case's 8.93 deg for C_T/sigma = 0.066); uniform momentum inflow.
+# Outputs of the periodic revolution: pitch_link.csv (mean in run.yaml), stations.csv (flap and lag at 70%
+# span), rotor.csv (thrust and power), harmonics.csv.
 schema_version: 1
-name: hover_periodic
+name: seed_rotor_hover_collective
 analysis:
   type: periodic
-  steps_per_rev: 120
+  steps_per_rev: 360
   initial_state: steady
 flight: {air_density_kg_m3: 1.225, speed_of_sound_m_s: 340.3, advance_ratio: 0.0, shaft_angle_deg: 0.0}
 rotor:
@@ -22,7 +26,7 @@ rotor:
     pitch_horn: {attach_m: [0.0, 0.03, 0.0]}
     pitch_link: {stiffness_N_m: 2.0e5, damping_Ns_m: 0.0, lower_end_m: [0.07, 0.03, -0.10]}
     swashplate: {phase_deg: 0.0}
-    controls: {collective_deg: 6.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
+    controls: {collective_deg: 8.0, cyclic_cos_deg: 0.0, cyclic_sin_deg: 0.0}
   aero:
     chord_m: 0.06
     airfoil: {linear: {cl_alpha_per_rad: 5.73, alpha0_deg: 0.0, cd0: 0.01, cm0: 0.0}}
