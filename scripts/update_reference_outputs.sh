@@ -44,6 +44,7 @@ declare -A KEEP_EVERY=(
   [seed_rotor_hover_uniform_2deg/airloads.csv]=4
   [seed_rotor_forward_flight_trim/airloads.csv]=3    # 36 times (the trimmed revolution) -> 12, every 30 deg
   [seed_rotor_hover_trim/airloads.csv]=3
+  [seed_rotor_hover_collective/airloads.csv]=3       # as the hover trim (the periodic revolution)
   [seed_rotor_servo_swashplate/span.csv]=5           # as the forward-flight case it is built on
   [seed_rotor_servo_swashplate/airloads.csv]=5
 )
