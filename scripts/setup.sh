@@ -62,7 +62,6 @@ install_packages() {
 }
 
 want_python() {
-  [[ $cmd != deps || ${ROTORSIM_PYTHON:-1} == 1 ]] || return 1
   local a
   for a in "${cmake_args[@]}"; do
     [[ $a == -DROTORSIM_PYTHON=OFF || $a == -DROTORSIM_SANITIZE=ON ]] && return 1
@@ -118,7 +117,9 @@ case $cmd in
     install_packages
     [[ -f $case_file ]] || { log "no case file $case_file"; exit 1; }
     configure
-    cmake --build "$build_dir" --target rotorsim --parallel "$jobs"
+    targets=(rotorsim)
+    want_python && targets+=(_rotorsim)  # the Python package, build/python/rotorsim (docs/python.md)
+    cmake --build "$build_dir" --target "${targets[@]}" --parallel "$jobs"
     name=$(basename "$case_file" .yaml)
     log "running $case_file -> out/$name/"
     "$build_dir/rotorsim" run "$case_file" -o "out/$name"
