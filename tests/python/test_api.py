@@ -293,3 +293,28 @@ def test_progress_on_a_terminal_and_quiet_otherwise(tmp_path):
     rotorsim.Case.from_file(case_path("static_tip_load_elastica")).analysis().run(
         progress=TerminalProgress("x", quiet))
     assert quiet.getvalue() == ""
+
+
+def test_ctrl_c_stops_a_solve_and_raises_keyboard_interrupt(tmp_path):
+    # A child Python marches the seed beam for a long time; SIGINT during the solve (the GIL released)
+    # must stop it at the end of a step and raise KeyboardInterrupt in Python, promptly.
+    import signal
+    import sys
+
+    script = tmp_path / "march.py"
+    script.write_text(
+        "import sys, rotorsim\n"
+        f"case = rotorsim.Case.from_file({case_path('seed_rotating_beam')!r}, {{'analysis.t_end_s': 1000.0}})\n"
+        "a = case.analysis()\n"
+        "print('marching', flush=True)\n"
+        "try:\n"
+        "    a.march()\n"
+        "except KeyboardInterrupt:\n"
+        "    print('KeyboardInterrupt', flush=True)\n"
+        "    sys.exit(7)\n")
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "marching"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 7 and "KeyboardInterrupt" in out

@@ -167,3 +167,34 @@ def test_grid_ranges_and_sweep_file_errors(tmp_path):
     sweep.run_sweep(sweep.read_sweep(a), serial=True, progress=False)
     with pytest.raises(sweep.SweepError, match="holds a different sweep"):
         sweep.run_sweep(sweep.read_sweep(b), serial=True, progress=False)
+
+
+def test_sweep_progress_bar_on_a_terminal(tmp_path, capsys):
+    path = write_sweep(tmp_path, "bar", {"base": BASE, "set": {"analysis.steps_per_rev": 120},
+                                         "output": str(tmp_path / "bar"), "list": [{KEY: 3.0}, {KEY: 4.0}]})
+    spec = sweep.read_sweep(path)
+    sweep.run_sweep(spec, serial=True, progress=True)
+    err = capsys.readouterr().err
+    assert "1/2 cases, 0 failed" in err and "2/2 cases, 0 failed" in err and "s left" in err
+    sweep.run_sweep(spec, serial=True, progress=False)  # resumed: nothing to run, nothing shown
+    assert capsys.readouterr().err == ""
+
+
+def test_sweep_on_a_scheduler_address(tmp_path):
+    # --scheduler ADDRESS: the sweep connects to a running Dask scheduler (here a LocalCluster of one worker
+    # started by the test, as `dask scheduler` + `dask worker` would be on a cluster) and leaves it running.
+    from dask.distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None)
+    try:
+        path = write_sweep(tmp_path, "remote", {"base": BASE, "set": {"analysis.steps_per_rev": 120},
+                                                "output": str(tmp_path / "remote"), "list": [{KEY: 3.0}, {KEY: 5.0}]})
+        r = subprocess.run([sys.executable, "-m", "rotorsim", "sweep", path, "--scheduler", cluster.scheduler_address],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        df = pd.read_csv(tmp_path / "remote" / "results.csv")
+        assert list(df["status"]) == ["complete", "complete"] and len(set(df["pid"])) == 1
+        with Client(cluster) as c:
+            assert len(c.scheduler_info()["workers"]) == 1  # still up: the sweep closed only its client
+    finally:
+        cluster.close()
