@@ -313,8 +313,9 @@ def write_results(spec: SweepSpec) -> list[str]:
         print(f"{spec.file}: warning: pyarrow is not installed: results.parquet not written", file=sys.stderr)
         return paths
     pq = os.path.join(spec.output, "results.parquet")
-    for c in df.columns:  # Parquet columns have one type: a column of mixed values (a list sweep) as text
-        if df[c].dtype == object and len({type(v) for v in df[c] if v is not None}) > 1:
+    for c in df.columns:  # Parquet columns have one type: mixed values (a list sweep) or collections as text
+        kinds = {type(v) for v in df[c] if v is not None}
+        if df[c].dtype == object and (len(kinds) > 1 or kinds & {dict, list}):
             df[c] = [None if v is None else str(v) for v in df[c]]
     df.to_parquet(pq + ".tmp", index=False)
     os.replace(pq + ".tmp", pq)

@@ -113,12 +113,12 @@ def test_killed_sweep_resumes_with_only_the_missing_cases(tmp_path):
 
 
 def test_failed_cases_are_rows_with_their_reason(tmp_path):
-    # trim targets: two reachable, one impossible (C_T/sigma = 0.5 needs a collective far past stall of the
-    # linear airfoil's momentum balance within max_iter), and one override the reader refuses
+    # trims in hover: two reachable thrusts; an impossible trim (β1c = 1° with the collective alone: in hover
+    # the collective moves no cyclic flapping, so no step reduces the error); an override the reader refuses
     path = write_sweep(tmp_path, "trims", {
         "base": TRIM, "output": str(tmp_path / "trims"),
-        "set": {"analysis.steps_per_rev": 90, "trim.max_iter": 6},
-        "list": [{"trim.targets.CT_over_sigma": 0.05}, {"trim.targets.CT_over_sigma": 0.5},
+        "set": {"analysis.steps_per_rev": 90},
+        "list": [{"trim.targets.CT_over_sigma": 0.05}, {"trim.targets": {"beta_1c_deg": 1.0}},
                  {"trim.targets.CT_over_sigma": 0.07}, {"trim.targets.CT_over_sigma": "lots"}]})
     r = subprocess.run([sys.executable, "-m", "rotorsim", "sweep", path, "--workers", "2"], capture_output=True,
                        text=True)
@@ -126,7 +126,7 @@ def test_failed_cases_are_rows_with_their_reason(tmp_path):
     df = pd.read_csv(tmp_path / "trims" / "results.csv")
     df["reason"] = df["reason"].fillna("")
     assert list(df["status"]) == ["complete", "failed", "complete", "failed"]
-    assert "trim" in df.loc[1, "reason"].lower()
+    assert df.loc[1, "reason"].startswith("trim failed: ") and "beta_1c_deg" in df.loc[1, "reason"]
     assert df.loc[1, "exit_code"] == 3
     assert "trim.targets.CT_over_sigma" in df.loc[3, "reason"] and df.loc[3, "exit_code"] == 2
     assert abs(df.loc[0, "CT_over_sigma"] - 0.05) < 1e-5 and abs(df.loc[2, "CT_over_sigma"] - 0.07) < 1e-5
