@@ -29,17 +29,6 @@ using namespace rotorsim;
 
 namespace {
 
-const char* analysisTypeName(AnalysisSpec::Type t) {
-  switch (t) {
-    case AnalysisSpec::Type::Static: return "static";
-    case AnalysisSpec::Type::Transient: return "transient";
-    case AnalysisSpec::Type::Modes: return "modes";
-    case AnalysisSpec::Type::Periodic: return "periodic";
-    case AnalysisSpec::Type::Trim: return "trim";
-  }
-  return "static";
-}
-
 /// A table's values as a rows × columns float64 array (a copy: the result may go away).
 py::array_t<double> tableArray(const ChannelTable& t) {
   const auto rows = static_cast<py::ssize_t>(t.rows()), cols = static_cast<py::ssize_t>(t.columnCount());

@@ -101,17 +101,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-const char* typeName(AnalysisSpec::Type t) {
-  switch (t) {
-    case AnalysisSpec::Type::Static: return "static";
-    case AnalysisSpec::Type::Transient: return "transient";
-    case AnalysisSpec::Type::Modes: return "modes";
-    case AnalysisSpec::Type::Periodic: return "periodic";
-    case AnalysisSpec::Type::Trim: return "trim";
-  }
-  return "";
-}
-
 void fail(AnalysisResult& res, std::string reason, std::optional<FailureLocation> where = std::nullopt) {
   res.ok = false;
   res.reason = std::move(reason);
@@ -460,7 +449,7 @@ std::optional<AnalysisResult> RotorAnalysis::resolveDamping() {
     resolveStructuralDamping(model_, settings_);
   } catch (const std::exception& e) {
     AnalysisResult r;
-    r.analysis = typeName(settings_.analysis.type);
+    r.analysis = analysisTypeName(settings_.analysis.type);
     fail(r, e.what());
     return r;
   }
@@ -511,7 +500,7 @@ AnalysisResult RotorAnalysis::run(const AnalysisObserver& observe) {
     case AnalysisSpec::Type::Periodic: r = periodic(observe); break;
     case AnalysisSpec::Type::Trim: r = trim(observe); break;
   }
-  r.analysis = typeName(settings_.analysis.type);
+  r.analysis = analysisTypeName(settings_.analysis.type);
   return r;
 }
 

@@ -108,6 +108,18 @@ struct AnalysisSpec {
   ChecksSpec checks;
 };
 
+/// The case-file name of an analysis type (analysis.type; AnalysisResult::analysis).
+inline const char* analysisTypeName(AnalysisSpec::Type t) {
+  switch (t) {
+    case AnalysisSpec::Type::Static: return "static";
+    case AnalysisSpec::Type::Transient: return "transient";
+    case AnalysisSpec::Type::Modes: return "modes";
+    case AnalysisSpec::Type::Periodic: return "periodic";
+    case AnalysisSpec::Type::Trim: break;
+  }
+  return "trim";
+}
+
 /// The case-file name of an integrator (analysis.integrator).
 inline const char* integratorName(AnalysisSpec::Integrator i) {
   switch (i) {
