@@ -318,3 +318,25 @@ def test_ctrl_c_stops_a_solve_and_raises_keyboard_interrupt(tmp_path):
     p.send_signal(signal.SIGINT)
     out, _ = p.communicate(timeout=60)
     assert p.returncode == 7 and "KeyboardInterrupt" in out
+
+
+def test_analyses_in_threads_equal_serial_runs():
+    # The GIL released, analyses run truly concurrently (Dask's threaded workers do this): the library keeps
+    # no shared mutable state, so each equals its serial run bit for bit (BDF2 with airloads, IDA, modes).
+    cases = [rotorsim.Case.from_file(case_path(n)) for n in
+             ("seed_rotor_hover_trim", "fan_plot_uniform_blade", "seed_rotating_beam_ida")]
+    serial = [c.analysis().run() for c in cases]
+    results = [None] * 6
+    threads = [threading.Thread(target=lambda i=i: results.__setitem__(i, cases[i % 3].analysis().run()))
+               for i in range(6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for i, r in enumerate(results):
+        ref = serial[i % 3]
+        assert r.ok and r.tables == ref.tables
+        for t in ref.tables:
+            assert np.array_equal(r.array(t), ref.array(t)), (i, t)
+        if ref.modes.size:
+            pd.testing.assert_frame_equal(r.modes, ref.modes, check_exact=True)
