@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Layer check (ARCHITECTURE.md, docs/architecture.md): a header or source of a module includes rotorsim headers
 # of its own layer or of lower layers only. Exit 1 and list the offending lines otherwise.
-#   0 core math model | 1 structure hub control aero inflow | 2 assembly | 3 solve time | 4 coupling trim |
+#   0 core math model | 1 structure hub control aero inflow wake | 2 assembly | 3 solve time | 4 coupling trim |
 #   5 io simulation   (apps/, tests/, bench/, examples/ may include anything)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-declare -A layer=([core]=0 [math]=0 [model]=0 [structure]=1 [hub]=1 [control]=1 [aero]=1 [inflow]=1
+declare -A layer=([core]=0 [math]=0 [model]=0 [structure]=1 [hub]=1 [control]=1 [aero]=1 [inflow]=1 [wake]=1
   [assembly]=2 [solve]=3 [time]=3 [coupling]=4 [trim]=4 [io]=5 [simulation]=5)
 bad=0
 checked=0
