@@ -150,18 +150,17 @@ def test_a_case_from_a_dict_equals_the_file():
 
 
 def test_overrides_in_code_equal_the_cli_set(tmp_path):
+    # a Python value (here a list, written as YAML flow text) overrides as the CLI's --set text does
     path = case_path("static_tip_load_elastica")
-    d = yaml.safe_load(open(path))
-    load_key = None
-    # an override of a scalar the case has, through a dict value in Python and through --set text
     case = rotorsim.Case.from_file(path)
-    c2 = case.with_overrides({"analysis.newton.tol": 1e-11})
-    assert c2.overrides == ["analysis.newton.tol=1e-11"]
-    out = cli_run(path, tmp_path / "cli", ["analysis.newton.tol=1e-11"])
+    c2 = case.with_overrides({"loads[0].force_N": [0.0, 0.0, 8.0], "analysis.newton.tol": 1e-11})
+    assert c2.overrides == ["loads[0].force_N=[0.0, 0.0, 8.0]", "analysis.newton.tol=1e-11"]
+    out = cli_run(path, tmp_path / "cli", ["loads[0].force_N=[0, 0, 8]", "analysis.newton.tol=1e-11"])
     res = c2.analysis().run()
     tip = read_csv(os.path.join(out, "tip.csv"))
     assert np.array_equal(res.csv_values("tip").to_numpy(), tip.to_numpy())
-    del d, load_key
+    base = read_csv(cli_run(path, tmp_path / "base") / "tip.csv")
+    assert not np.array_equal(base.to_numpy(), tip.to_numpy())  # the override did change the answer
 
 
 def test_run_case_writes_the_same_folder_as_the_cli(tmp_path):
