@@ -28,6 +28,20 @@ bool isEmptyDir(const fs::path& p) {
   return fs::is_empty(p, ec) && !ec;
 }
 
+/// Deletes a superseded result (a NAME.old-* folder): its run.yaml first, made durable, then the rest. A
+/// kill during the deletion then leaves a folder without run.yaml, never a torn one whose run.yaml still says
+/// complete (remove_all alone deletes in directory order, run.yaml possibly last).
+void discardFolder(const fs::path& dir) {
+  std::error_code ec;
+  if (::unlink((dir / "run.yaml").c_str()) == 0) {
+    try {
+      syncDirectory(dir.string());
+    } catch (const OutputWriteError&) {  // best effort: the folder is on its way out either way
+    }
+  }
+  fs::remove_all(dir, ec);
+}
+
 /// Rewrites `status: running` of a dead run's run.yaml as `interrupted` (through a new file and a rename).
 bool markInterrupted(const fs::path& dir) {
   std::ifstream in(dir / "run.yaml", std::ios::binary);
@@ -138,8 +152,7 @@ OutputTransaction::OutputTransaction(const std::string& dir, PreviousResults pre
   // NAME.old-*: a previous result on its way out when a run was killed; delete it.
   for (const auto& e : fs::directory_iterator(parent, ec)) {
     const std::string n = e.path().filename().string();
-    if (n.rfind(name_ + ".old-", 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec))
-      fs::remove_all(e.path(), ec);
+    if (n.rfind(name_ + ".old-", 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec)) discardFolder(e.path());
   }
 
   // The staging folder: new, ours.
@@ -186,20 +199,20 @@ CommitOutcome OutputTransaction::commit() {
         // out of the way in one rename, then deleted: a kill during the deletion leaves only a NAME.old-*
         // folder (which the next run deletes), never a half-deleted NAME.previous
         const fs::path trash = parent / (name_ + ".old-" + std::to_string(::getpid()));
-        fs::remove_all(trash, ec);
+        discardFolder(trash);
         renameOrThrow(prev, trash);
-        fs::remove_all(trash, ec);
+        discardFolder(trash);
       }
       renameOrThrow(p, prev);
       out.previous_moved_to = prev.string();
       renameOrThrow(staging_, p);
     } else {
       const fs::path old = parent / (name_ + ".old-" + std::to_string(::getpid()));
-      fs::remove_all(old, ec);
+      discardFolder(old);
       out.previous_deleted = !isEmptyDir(p);
       renameOrThrow(p, old);
       renameOrThrow(staging_, p);
-      fs::remove_all(old, ec);
+      discardFolder(old);
     }
   } else {
     renameOrThrow(staging_, p);
