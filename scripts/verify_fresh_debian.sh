@@ -80,6 +80,14 @@ EOF
 grep -rhE '^Acquire::Check-(Valid-Until|Date)' /etc/apt/apt.conf /etc/apt/apt.conf.d/ 2>/dev/null \
   >"$root/etc/apt/apt.conf.d/99mirror" || rm -f "$root/etc/apt/apt.conf.d/99mirror"
 cp -L /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true
+# This machine's local CA certificates and pip settings (e.g. the CA of a registry proxy): the root's
+# ca-certificates package adds them to its bundle when setup.sh installs it, and pip in the project's venv
+# reads /etc/pip.conf. Nothing else of this machine's set-up is copied.
+if compgen -G '/usr/local/share/ca-certificates/*.crt' >/dev/null; then
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp -L /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+fi
+[[ -f /etc/pip.conf ]] && cp -L /etc/pip.conf "$root/etc/pip.conf"
 mount -t proc proc "$root/proc"
 mount --bind /dev "$root/dev"
 
