@@ -90,6 +90,7 @@ fi
 [[ -f /etc/pip.conf ]] && cp -L /etc/pip.conf "$root/etc/pip.conf"
 mount -t proc proc "$root/proc"
 mount --bind /dev "$root/dev"
+mount --bind /dev/pts "$root/dev/pts"  # pseudo-terminals, as a machine has them (tests run programs on one)
 
 # The project, without build output.
 mkdir -p "$root/root/rotorsim"
@@ -119,7 +120,9 @@ t_test=$((SECONDS - t))
 echo "== setup.sh test: exit $test_status, $t_test s"
 
 unmount_all
-((remove)) && rm -rf "$root"
+if ((remove)); then
+  [[ -z $(mounts_under) ]] && rm -rf "$root" || echo "still mounted under $root; not deleting it" >&2
+fi
 verdict() { [[ $1 == 0 ]] && echo ok || echo "FAILED (exit $1)"; }
 echo
 echo "== fresh Debian 12: setup.sh run $(verdict $run_status) in $t_run s; setup.sh test $(verdict $test_status)" \

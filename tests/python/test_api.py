@@ -244,7 +244,10 @@ def run_on_pty(args):
     """Run with stderr on a pseudo-terminal; return (exit code, what the terminal showed)."""
     import pty
 
-    master, slave = pty.openpty()
+    try:
+        master, slave = pty.openpty()
+    except OSError as e:  # a container or chroot without /dev/pts
+        pytest.skip(f"no pseudo-terminal here ({e})")
     p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=slave, stdin=subprocess.DEVNULL)
     os.close(slave)
     chunks = []

@@ -176,8 +176,8 @@ def test_sweep_progress_bar_on_a_terminal(tmp_path, capsys):
     sweep.run_sweep(spec, serial=True, progress=True)
     err = capsys.readouterr().err
     assert "1/2 cases, 0 failed" in err and "2/2 cases, 0 failed" in err and "s left" in err
-    sweep.run_sweep(spec, serial=True, progress=False)  # resumed: nothing to run, nothing shown
-    assert capsys.readouterr().err == ""
+    sweep.run_sweep(spec, serial=True, progress=False)  # resumed: nothing to run, no bar
+    assert "cases," not in capsys.readouterr().err  # (a warning without pyarrow may be there)
 
 
 def test_sweep_on_a_scheduler_address(tmp_path):
