@@ -38,3 +38,11 @@ add_custom_target(bench_wake
           python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_wake.py
   DEPENDS rotorsim WORKING_DIRECTORY ${PROJECT_BINARY_DIR} USES_TERMINAL
   COMMENT "Vortex-wake cost (bench/bench_wake.py)")
+
+# bench_wake_trim.py (issue 15): the free-wake seed hover trim against its 60 s limit and the prescribed-wake
+# trim, in the same run. Its own target: cmake --build build --target bench_wake_trim
+add_custom_target(bench_wake_trim
+  COMMAND ${CMAKE_COMMAND} -E env ROTORSIM_EXE=$<TARGET_FILE:rotorsim> ROTORSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_wake_trim.py
+  DEPENDS rotorsim WORKING_DIRECTORY ${PROJECT_BINARY_DIR} USES_TERMINAL
+  COMMENT "Vortex-wake hover trims (bench/bench_wake_trim.py)")

@@ -1,8 +1,7 @@
 # The seed's small-scale articulated rotor in hover (section V.B) trimmed to C_T/sigma = 0.066 with the
 # collective, with a PRESCRIBED VORTEX WAKE in place of cases/seed_rotor_hover_trim.yaml's uniform inflow
 # (structure, control system and airfoil ASSUMED there). The seed's hover used a free wake (pitch-link mean
-# -859 N; CAMRAD II -745 N); rotorsim's free wake (inflow.model: free_wake) does not yet settle for four
-# blades in hover (docs/wakes.md), so this case is the prescribed one.
+# -859 N; CAMRAD II -745 N): cases/seed_rotor_hover_trim_free_wake.yaml is that one.
 # Wake (docs/wakes.md): bound vortices and a 30 deg near-wake lattice from the lifting line, then per blade a
 # rolled-up tip vortex (the peak bound circulation) on Landgrebe's contraction and descent and a 4-trailer
 # inboard sheet; 3 turns at 10 deg plus a 12-turn closure. Tip loss is off (the wake models it).

@@ -49,6 +49,8 @@ declare -A KEEP_EVERY=(
   [seed_rotor_servo_swashplate/airloads.csv]=5
   [seed_rotor_hover_trim_prescribed_wake/airloads.csv]=3             # as the hover trim
   [seed_rotor_forward_flight_trim_prescribed_wake/airloads.csv]=3    # as the forward-flight trim
+  [seed_rotor_hover_trim_free_wake/airloads.csv]=3                  # as the hover trim
+  [seed_rotor_hover_trim_free_wake/span.csv]=3
 )
 large_bytes=$((1024 * 1024))  # a whole file above this size is reported (add it to KEEP_EVERY?)
 

@@ -545,6 +545,9 @@ void RotorAerodynamics::makeWake() {
     o.chord = cbar_;
     o.settle_tolerance = w.settle_tol;
     o.max_settle_revolutions = w.settle_revolutions;
+    o.relaxation_update_deg = w.relaxation_update_deg;
+    o.relaxation_sweeps_per_update = w.relaxation_sweeps;
+    o.attached_core_chords = w.attached_core_chords;
     far = std::make_unique<wake::FreeVortexWake>(o);
   }
   NearWakeOptions no;

@@ -163,10 +163,11 @@ void Reader::readInflow(const MapView& m, RotorSpec& r) const {
 }
 
 void Reader::readWake(const Tree& t, const std::string& path, InflowSpec& in) const {
-  const MapView w = map(t, path,
-                        {"geometry", "dzeta_deg", "turns", "near_wake_deg", "root_vortex",
-                         "core_radius_chords", "core_radius_m", "squire_a1", "kinematic_viscosity_m2_s",
-                         "update_every", "settle_tol", "settle_revolutions"});
+  const MapView w =
+      map(t, path,
+          {"geometry", "dzeta_deg", "turns", "near_wake_deg", "root_vortex", "core_radius_chords",
+           "core_radius_m", "squire_a1", "kinematic_viscosity_m2_s", "update_every", "settle_tol",
+           "settle_revolutions", "relaxation_update_deg", "relaxation_sweeps", "attached_core_chords"});
   WakeSpec& s = in.wake;
   const std::string g = choiceOr(w, "geometry", {"auto", "landgrebe", "helix", "beddoes"}, "auto");
   if (in.model == InflowSpec::Model::FreeWake && w.get("geometry"))
@@ -208,6 +209,19 @@ void Reader::readWake(const Tree& t, const std::string& path, InflowSpec& in) co
   if (auto u = optInteger(w, "settle_revolutions",
                           ICheck{[](long long v) { return v >= 1 && v <= 1000; }, "an integer in [1, 1000]"}))
     s.settle_revolutions = static_cast<int>(*u);
+  for (const char* k : {"relaxation_update_deg", "relaxation_sweeps", "attached_core_chords"})
+    if (in.model != InflowSpec::Model::FreeWake && w.get(k))
+      fail(w.keyPos(k), w.at(k), "a free-wake key", "no such key without model: free_wake");
+  s.relaxation_update_deg = numberOr(w, "relaxation_update_deg", s.relaxation_update_deg,
+                                     Check{[](double v) { return v > 0.0 && v <= 3600.0; },
+                                           "an angle in (0, 3600] deg (rounded to dzeta_deg)"});
+  if (auto u = optInteger(w, "relaxation_sweeps",
+                          ICheck{[](long long v) { return v >= 0 && v <= 1000; },
+                                 "an integer in [0, 1000] (0: sweeps to settle_tol)"}))
+    s.relaxation_sweeps = static_cast<int>(*u);
+  s.attached_core_chords = numberOr(
+      w, "attached_core_chords", s.attached_core_chords,
+      Check{[](double v) { return v >= 0.0 && v <= 5.0; }, "a fraction of the mean chord in [0, 5]"});
 }
 
 }  // namespace rotorsim::case_reader_detail

@@ -275,7 +275,13 @@ void writeResolvedCase(std::ostream& os, const CaseSpec& c, int indent) {
                ", kinematic_viscosity_m2_s: " + yamlDouble(w.kinematic_viscosity_m2_s) +
                ", update_every: " + std::to_string(w.update_every) +
                ", settle_tol: " + yamlDouble(w.settle_tol) +
-               ", settle_revolutions: " + std::to_string(w.settle_revolutions) + "}";
+               ", settle_revolutions: " + std::to_string(w.settle_revolutions) +
+               (r.inflow.model == InflowSpec::Model::FreeWake
+                    ? ", relaxation_update_deg: " + yamlDouble(w.relaxation_update_deg) +
+                          ", relaxation_sweeps: " + std::to_string(w.relaxation_sweeps) +
+                          ", attached_core_chords: " + yamlDouble(w.attached_core_chords)
+                    : std::string()) +
+               "}";
   }
   o.line(1, std::string("inflow: {model: ") + inflowName(r.inflow.model) +
                 ", harmonics: " + std::to_string(r.inflow.harmonics) +

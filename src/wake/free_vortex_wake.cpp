@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #ifdef _OPENMP
@@ -244,9 +245,14 @@ void FreeVortexWake::velocities(const std::vector<Vector3d>& X, const WakeFlow& 
                                 const SegmentSet& attached, std::vector<Vector3d>& V) {
   segs_.clear();
   appendSegments(X, flow.kinematic_viscosity, segs_);
+  // the bound vortices and the near-wake lattice stand for vorticity spread over the chord: a marker passing
+  // within a chord of them feels them through a core of attached_core_chords·c at least (FreeWakeOptions)
+  const double d_min =
+      opt_.attached_core_chords > 0.0 ? rosenheadMooreDelta(opt_.attached_core_chords * opt_.chord) : 0.0;
   for (std::size_t j = 0; j < attached.size(); ++j)
     segs_.add(Vector3d(attached.ax[j], attached.ay[j], attached.az[j]),
-              Vector3d(attached.bx[j], attached.by[j], attached.bz[j]), attached.gamma[j], attached.delta[j]);
+              Vector3d(attached.bx[j], attached.by[j], attached.bz[j]), attached.gamma[j],
+              std::max(attached.delta[j], d_min));
   const std::size_t n = X.size();
   px_.resize(n), py_.resize(n), pz_.resize(n);
   ux_.assign(n, 0.0), uy_.assign(n, 0.0), uz_.assign(n, 0.0);
@@ -428,8 +434,55 @@ void FreeVortexWake::strengthsFromBlades(const std::vector<LiftingLine>& blades)
   }
 }
 
+int FreeVortexWake::maxRelaxationSweeps() const {
+  const int nt = static_cast<int>(std::lround(2.0 * M_PI / dz_));
+  return std::max(1, opt_.max_settle_revolutions * nt / 2);
+}
+
+FreeVortexWake::Relaxed FreeVortexWake::relax(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
+                                              const SegmentSet& attached, int max_sweeps, bool to_tolerance,
+                                              bool guard) {
+  // Sweeps of (2) from the current geometry. A sweep whose residual |r̂ − r| grew by half over the last
+  // halves the factor ω (down to ω/16; it grows back by 1.25 after each sweep that reduces it); if the
+  // tolerance is not reached, the geometry left is the one of the smallest residual met. With `guard` (the
+  // march's updates, which start near a fixed point) a residual 4× the smallest met stops the sweeps; not in
+  // settle(), whose residuals from the prescribed start may grow before they fall. The coupled
+  // four-bladed hover has states where the plain iteration diverges from its own fixed point (residuals
+  // 0.2–0.9 R a sweep from a settled start, the blade's Γ_max changed by 1%): the young tip vortex passing
+  // under the next blade amplifies a perturbation along the filament.
+  Relaxed r;
+  double w = opt_.relaxation_factor, last = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (int it = 1; it <= max_sweeps; ++it) {
+    B_ = X_[0];
+    const double c = relaxationSweep(blades, flow, attached, w);
+    r.sweeps = it, r.change = c;
+    if (!std::isfinite(c)) return r;
+    if (c < best) best = c, best_ = B_;
+    if (to_tolerance && c < opt_.settle_tolerance) {
+      r.converged = true;
+      return r;
+    }
+    if (guard && to_tolerance && it > 2 && c > 4.0 * best) break;  // diverging: keep the best geometry
+    w = c > 1.5 * last ? std::max(0.5 * w, opt_.relaxation_factor / 16.0)
+                       : std::min(1.25 * w, opt_.relaxation_factor);
+    last = c;
+  }
+  if (to_tolerance && best < r.change) {  // the geometry of the smallest residual (its r̂ not taken)
+    X_[0] = best_;
+    r.change = best;
+    buildGeometry();
+  }
+  return r;
+}
+
 double FreeVortexWake::relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
                                        const SegmentSet& attached) {
+  return relaxationSweep(blades, flow, attached, opt_.relaxation_factor);
+}
+
+double FreeVortexWake::relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
+                                       const SegmentSet& attached, double w) {
   // The wake steady in the blades' frame: marker j now is the particle that was marker j − 1 a wake step
   // h = Δζ/Ω ago, when the whole geometry stood turned by −Δζ about the shaft (R₋ = R_z(−Δζ)). The
   // trapezoidal rule along its path, with the velocity then = R₋ V(r_{j−1}) by the same steadiness, gives
@@ -440,7 +493,7 @@ double FreeVortexWake::relaxationSweep(const std::vector<LiftingLine>& blades, c
   strengthsFromBlades(blades);
   attachMarker0(blades);
   velocities(X_[0], flow, attached, V_);
-  const double h = dz_ / flow.omega, w = opt_.relaxation_factor;
+  const double h = dz_ / flow.omega;
   const Eigen::Matrix3d back = Eigen::AngleAxisd(-dz_, Vector3d::UnitZ()).toRotationMatrix();
   const std::size_t stride = K_ + 1, jnw = nearWakeMarkers();
   double change = 0.0;
@@ -487,15 +540,23 @@ bool FreeVortexWake::advance(double /*t*/, double dt, const std::vector<LiftingL
   }
   phase_ += flow.omega * dt;
   if (relaxes(flow)) {
-    // the steady geometry turns with the blades; every Δζ of rotation it relaxes toward the blades' current
-    // circulation (a lag of about 1/ω wake steps)
+    // the steady geometry turns with the blades, its strengths follow their Γ_max; every
+    // relaxation_update_deg of rotation it is relaxed again, from where it stands, toward the blades' now
     const double a = flow.omega * dt;
     for (auto& x : X_[0]) x = rotateZ(x, a);
-    while (phase_ >= dz_ * (1.0 - 1e-9)) {
-      phase_ = std::max(phase_ - dz_, 0.0);
-      for (int it = 0; it < std::max(1, opt_.relaxation_iterations_per_step); ++it)
-        relaxationSweep(blades, flow, attached);
+    const double every = dz_ * std::max(1.0, std::round(opt_.relaxation_update_deg * M_PI / 180.0 / dz_));
+    while (phase_ >= every * (1.0 - 1e-9)) {
+      phase_ = std::max(phase_ - every, 0.0);
+      const bool to_tolerance = opt_.relaxation_sweeps_per_update == 0;
+      const Relaxed r =
+          relax(blades, flow, attached,
+                to_tolerance ? maxRelaxationSweeps() : opt_.relaxation_sweeps_per_update, to_tolerance, true);
+      update_sweeps_ = r.sweeps, update_change_ = r.change;
+      ++updates_;
+      if (to_tolerance && !r.converged) ++unsettled_updates_;
+      if (!std::isfinite(r.change)) return false;
     }
+    strengthsFromBlades(blades);
     attachMarker0(blades);
     buildGeometry();
     for (const auto& x : X_[0])
@@ -519,17 +580,12 @@ bool FreeVortexWake::settle(double /*t*/, const std::vector<LiftingLine>& blades
   const int nt = static_cast<int>(std::lround(2.0 * M_PI / dz_));
   settle_revs_ = 0, settle_iterations_ = 0, settle_change_ = 0.0;
   if (relaxes(flow)) {
-    const int max_it = std::max(1, opt_.max_settle_revolutions * nt / 2);
-    bool settled = false;
-    for (int it = 1; it <= max_it && !settled; ++it) {
-      settle_change_ = relaxationSweep(blades, flow, attached);
-      settle_iterations_ = it;
-      if (!std::isfinite(settle_change_)) return false;
-      settled = settle_change_ < opt_.settle_tolerance;
-    }
+    const Relaxed r = relax(blades, flow, attached, maxRelaxationSweeps(), true, false);
+    settle_change_ = r.change, settle_iterations_ = r.sweeps;
+    if (!std::isfinite(r.change)) return false;
     phase_ = 0.0;
     buildGeometry();
-    return settled;
+    return r.converged;
   }
   std::vector<LiftingLine> rb = blades;
   SegmentSet ra;

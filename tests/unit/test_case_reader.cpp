@@ -776,3 +776,42 @@ TEST_CASE("case reader: output.wake_vtk_revolutions", "[unit]") {
       errorOf([&] { readCaseText(kBase + "output:\n  wake_vtk_revolutions: [1]\n", "n.yaml"); });
   checkError(n, "n.yaml", 20, key, "the model has no vortex wake", "prescribed_wake or free_wake");
 }
+
+TEST_CASE("case reader: the free wake's relaxation keys", "[unit]") {
+  // cases/seed_rotor_hover_trim_free_wake.yaml, its one-line inflow map edited (line `at`)
+  std::ifstream in(fs::path(ROTORSIM_SOURCE_DIR) / "cases" / "seed_rotor_hover_trim_free_wake.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string fw = ss.str();
+  const std::string map = "near_wake_deg: 90}}";
+  const std::size_t pos = fw.find(map);
+  REQUIRE(pos != std::string::npos);
+  const int at = static_cast<int>(std::count(fw.begin(), fw.begin() + static_cast<long>(pos), '\n')) + 1;
+  const auto with = [&](const std::string& keys) {
+    return edit(map, "near_wake_deg: 90, " + keys + "}}", fw);
+  };
+
+  const WakeSpec d = readCaseText(fw, "f.yaml").rotor.inflow.wake;
+  CHECK(d.relaxation_update_deg == 360.0);
+  CHECK(d.relaxation_sweeps == 0);
+  CHECK(d.attached_core_chords == 0.5);
+  const WakeSpec k =
+      readCaseText(with("relaxation_update_deg: 720, relaxation_sweeps: 3, attached_core_chords: 0"),
+                   "f.yaml")
+          .rotor.inflow.wake;
+  CHECK(k.relaxation_update_deg == 720.0);
+  CHECK(k.relaxation_sweeps == 3);
+  CHECK(k.attached_core_chords == 0.0);
+
+  const std::string w = "rotor.inflow.wake.";
+  checkError(errorOf([&] { readCaseText(with("relaxation_update_deg: 0"), "f.yaml"); }), "f.yaml", at,
+             w + "relaxation_update_deg", "out of range: 0", "an angle in (0, 3600] deg");
+  checkError(errorOf([&] { readCaseText(with("relaxation_sweeps: -1"), "f.yaml"); }), "f.yaml", at,
+             w + "relaxation_sweeps", "out of range: -1", "an integer in [0, 1000]");
+  checkError(errorOf([&] { readCaseText(with("attached_core_chords: 6"), "f.yaml"); }), "f.yaml", at,
+             w + "attached_core_chords", "out of range: 6", "a fraction of the mean chord in [0, 5]");
+  // a prescribed wake does not relax: the keys are refused there
+  const std::string pw = edit("model: free_wake", "model: prescribed_wake", with("relaxation_sweeps: 2"));
+  checkError(errorOf([&] { readCaseText(pw, "p.yaml"); }), "p.yaml", at, w + "relaxation_sweeps",
+             "a free-wake key", "model: free_wake");
+}

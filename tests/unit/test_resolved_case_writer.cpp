@@ -362,6 +362,11 @@ void checkEcho(const CaseSpec& c) {
     e.integer("rotor.inflow.wake.update_every", w.update_every);
     e.num("rotor.inflow.wake.settle_tol", w.settle_tol);
     e.integer("rotor.inflow.wake.settle_revolutions", w.settle_revolutions);
+    if (r.inflow.model == InflowSpec::Model::FreeWake) {
+      e.num("rotor.inflow.wake.relaxation_update_deg", w.relaxation_update_deg);
+      e.integer("rotor.inflow.wake.relaxation_sweeps", w.relaxation_sweeps);
+      e.num("rotor.inflow.wake.attached_core_chords", w.attached_core_chords);
+    }
   }
   const BladeSpec& b = r.blade;
   e.num("rotor.blade.root_radius_m", b.root_radius_m);
@@ -612,6 +617,9 @@ TEST_CASE("resolved case writer: every branch, distinct values", "[unit]") {
     k.update_every = 7;
     k.settle_tol = v();
     k.settle_revolutions = 11;
+    k.relaxation_update_deg = v();
+    k.relaxation_sweeps = 5;
+    k.attached_core_chords = v();
     w.output.wake_vtk_revolutions = {1, 7, 1000};
     checkEcho(w);
     w.rotor.inflow.model = InflowSpec::Model::FreeWake;

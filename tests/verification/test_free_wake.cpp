@@ -288,7 +288,32 @@ TEST_CASE("Free wake: the hover relaxation finds the time march's periodic wake"
     for (std::size_t k = 0; k < relax.markers(); ++k)
       moved = std::max(moved, (turned.marker(f, k) - q * relax.marker(f, k)).norm());
   CAPTURE(moved);
-  CHECK(moved < 1e-4 * h.R);  // 9 more relaxation sweeps on a converged geometry (tolerance 1e-5 R each)
+  // no sweep before a whole revolution (relaxation_update_deg = 360): a rigid turn, to round-off
+  CHECK(moved < 1e-12 * h.R);
+  CHECK(turned.updates() == 0);
+  // the strengths follow the blades at every call, the geometry does not move for them
+  auto b3 = h.blades(M_PI);
+  for (auto& l : b3)
+    for (double& g : l.gamma) g *= 1.1;
+  FreeVortexWake stronger = turned;
+  REQUIRE(stronger.advance(2 * dt, dt, b3, h.flow(), h.attached(b3)));
+  CHECK(stronger.geometry().filaments[0].gamma.back() == Approx(1.1 * h.gamma()).epsilon(1e-12));
+  CHECK(stronger.updates() == 0);
+  // the revolution's end relaxes again from where the geometry stands: on the blades' unchanged circulation
+  // it is at its fixed point already, so one sweep (residual below the 1e-5 R tolerance), and the geometry
+  // is the settled one (a whole turn)
+  const auto b4 = h.blades(2.0 * M_PI);
+  REQUIRE(turned.advance(4 * dt, 3 * dt, b4, h.flow(), h.attached(b4)));
+  CHECK(turned.updates() == 1);
+  CHECK(turned.unsettledUpdates() == 0);
+  CHECK(turned.lastUpdateSweeps() == 1);
+  CHECK(turned.lastUpdateChange() < 1e-5);
+  double back = 0.0;
+  for (std::size_t f = 0; f < relax.filaments(); ++f)
+    for (std::size_t k = 0; k < relax.markers(); ++k)
+      back = std::max(back, (turned.marker(f, k) - relax.marker(f, k)).norm());
+  CAPTURE(back);
+  CHECK(back < 1e-5 * h.R);  // ω times a residual below the tolerance
 }
 
 TEST_CASE("Free wake: a four-bladed hover wake with root vortices settles by relaxation", "[free_wake]") {

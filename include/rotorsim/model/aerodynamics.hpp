@@ -53,8 +53,11 @@ struct WakeSpec {
   double kinematic_viscosity_m2_s = 1.5e-5;
   int update_every = 0;  // structural steps per wake update, the velocities (frame a) held between; 0: auto,
                          // the wake step Δζ in structural steps (a divisor of the steps per revolution)
-  double settle_tol = 1e-3;     // free wake: periodic geometry, max marker change per rev over R
-  int settle_revolutions = 30;  // free wake: revolutions at most to settle
+  double settle_tol = 1e-3;              // free wake: periodic geometry, max marker change per rev over R
+  int settle_revolutions = 30;           // free wake: revolutions at most to settle
+  double relaxation_update_deg = 360.0;  // free wake, hover relaxation in a march: rotation between updates
+  int relaxation_sweeps = 0;             // its sweeps per update (0: to settle_tol)
+  double attached_core_chords = 0.5;     // free wake: least core (chords) of the blades' vorticity on markers
 };
 
 /// rotor.inflow

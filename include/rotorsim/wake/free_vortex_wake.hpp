@@ -50,13 +50,26 @@ struct FreeWakeOptions {
   /// Auto: Relaxation in hover and axial flight (μ ≤ 0.01), TimeMarch otherwise.
   enum class Solver { Auto, TimeMarch, Relaxation };
   Solver solver = Solver::Auto;
-  double relaxation_factor = 0.5;          ///< ω of r ← r + ω (r̂ − r) (Relaxation)
-  int relaxation_iterations_per_step = 1;  ///< Relaxation: fixed-point iterations per wake step of a march
-  bool root_vortex = true;                 ///< a root filament at the first lifting-line edge
-  int max_settle_revolutions = 30;         ///< TimeMarch; Relaxation: iterations up to this × 180°/Δζ (a
-                                           ///< quarter of the march's velocity sums)
-  double settle_tolerance = 1e-3;  ///< max marker change per revolution (TimeMarch) or per iteration over ω
-                                   ///< (Relaxation: |r̂ − r|) / R at which settle() stops
+  double relaxation_factor = 0.5;  ///< ω of r ← r + ω (r̂ − r) (Relaxation)
+  /// Relaxation in a march: the blade-frame geometry turns rigidly with the blades (its strengths follow
+  /// their Γ_max at every call) and is re-relaxed, from where it is, every this many degrees of rotation
+  /// (rounded to a multiple of Δζ, at least Δζ). 360: once a revolution, so a periodic solution's revolution
+  /// map sees a geometry in equilibrium with the blades at the revolution's end.
+  double relaxation_update_deg = 360.0;
+  /// Sweeps per re-relaxation in a march; 0: sweeps until the settle tolerance (at most settle()'s count).
+  int relaxation_sweeps_per_update = 0;
+  bool root_vortex = true;  ///< a root filament at the first lifting-line edge
+  /// The smallest core radius (in chords c) of the attached vorticity (bound vortices, near-wake lattice)
+  /// in the velocity that moves the markers: a lifting line lumps at its quarter chord what is spread over
+  /// the chord, and a marker passing a blade within a chord, lumped with its 0.05c core, is thrown by
+  /// velocities the blade does not make (the coupled four-bladed hover relaxation diverged so: marker
+  /// changes of 0.8 R a sweep; with 0.5c it settles in 1–8 sweeps an update). 0: the attached set's own
+  /// cores. The airloads at the blades are not affected: they use the coupling's own cores.
+  double attached_core_chords = 0.5;
+  int max_settle_revolutions = 30;  ///< TimeMarch; Relaxation: iterations up to this × 180°/Δζ (a
+                                    ///< quarter of the march's velocity sums)
+  double settle_tolerance = 1e-3;   ///< max marker change per revolution (TimeMarch) or per iteration over ω
+                                    ///< (Relaxation: |r̂ − r|) / R at which settle() stops
   std::size_t threaded_min_targets = 256;  ///< OpenMP over target blocks from this many targets (0: never)
 };
 
@@ -104,11 +117,21 @@ public:
   int lastSettleRevolutions() const { return settle_revs_; }
   /// Relaxation: the fixed-point iterations of the last settle() (0 for TimeMarch).
   int lastSettleIterations() const { return settle_iterations_; }
+  /// Relaxation in a march: the sweeps of the last re-relaxation, and its last change / R.
+  int lastUpdateSweeps() const { return update_sweeps_; }
+  double lastUpdateChange() const { return update_change_; }
+  /// Relaxation in a march: updates since construction, and those that stopped short of the tolerance (at
+  /// the sweep limit, or diverging: the geometry of the smallest residual met is then kept).
+  int updates() const { return updates_; }
+  int unsettledUpdates() const { return unsettled_updates_; }
   /// Whether the geometry is found by relaxation for this flow (Solver and μ).
   bool relaxes(const WakeFlow& flow) const;
   /// Relaxation: one fixed-point iteration with the blades and `attached` of now; returns max |r̂ − r| / R.
   double relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
                          const SegmentSet& attached);
+  /// The same with the factor w in place of relaxation_factor.
+  double relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
+                         const SegmentSet& attached, double w);
   const FreeWakeOptions& options() const { return opt_; }
   /// Markers per filament (K + 1) and the number of filaments (free part, no closure).
   std::size_t markers() const { return K_ + 1; }
@@ -117,6 +140,15 @@ public:
   const Eigen::Vector3d& marker(std::size_t f, std::size_t k) const { return X_[0][f * (K_ + 1) + k]; }
 
 private:
+  struct Relaxed {
+    int sweeps = 0;
+    double change = 0.0;  ///< the last (or, not converged, the smallest) residual / R
+    bool converged = false;
+  };
+  /// Relaxation sweeps with an adaptive factor (free_vortex_wake.cpp, relax).
+  Relaxed relax(const std::vector<LiftingLine>& blades, const WakeFlow& flow, const SegmentSet& attached,
+                int max_sweeps, bool to_tolerance, bool guard);
+  int maxRelaxationSweeps() const;
   void ensureSize(std::size_t blades);
   std::size_t nf() const { return kind_.size(); }
   /// V∞ + the velocity the free filaments at X (flattened, with their closure) and `attached` induce at X.
@@ -149,11 +181,13 @@ private:
   Eigen::Vector3d freestream_ = Eigen::Vector3d::Zero();
   WakeGeometry geometry_;
   // scratch (not state)
-  std::vector<Eigen::Vector3d> P_, W_;
+  std::vector<Eigen::Vector3d> P_, W_, B_, best_;
   SegmentSet segs_;
   std::vector<double> px_, py_, pz_, ux_, uy_, uz_;
   double settle_change_ = 0.0;
   int settle_revs_ = 0, settle_iterations_ = 0;
+  int update_sweeps_ = 0, updates_ = 0, unsettled_updates_ = 0;
+  double update_change_ = 0.0;
 };
 
 }  // namespace rotorsim::wake
