@@ -15,10 +15,9 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "output_files.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/io/csv_table.hpp"
 #include "rotorsim/io/run_case.hpp"
@@ -45,10 +44,7 @@ struct Hover {
 /// The case as a periodic analysis at the trimmed collective with `turns` free turns.
 Hover periodicAt(double turns, const std::string& tag) {
   const fs::path file = fs::path(ROTORSIM_SOURCE_DIR) / "cases" / "seed_rotor_hover_trim_free_wake.yaml";
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  std::string text = test::slurp(file);
   const std::size_t trim = text.find("\ntrim:");
   REQUIRE(trim != std::string::npos);
   text.erase(trim + 1);  // the trim block is last

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "input_error_of.hpp"
+#include "output_files.hpp"
 #include "rotorsim/io/case_reader.hpp"
 #include "rotorsim/io/resolved_case_writer.hpp"
 #include "scratch_dir.hpp"
@@ -779,10 +780,8 @@ TEST_CASE("case reader: output.wake_vtk_revolutions", "[unit]") {
 
 TEST_CASE("case reader: the free wake's relaxation keys", "[unit]") {
   // cases/seed_rotor_hover_trim_free_wake.yaml, its one-line inflow map edited (line `at`)
-  std::ifstream in(fs::path(ROTORSIM_SOURCE_DIR) / "cases" / "seed_rotor_hover_trim_free_wake.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string fw = ss.str();
+  const std::string fw =
+      test::slurp(fs::path(ROTORSIM_SOURCE_DIR) / "cases" / "seed_rotor_hover_trim_free_wake.yaml");
   const std::string map = "near_wake_deg: 90}}";
   const std::size_t pos = fw.find(map);
   REQUIRE(pos != std::string::npos);
