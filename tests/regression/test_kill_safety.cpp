@@ -7,7 +7,9 @@
 //   - a complete result survives: the folder or its .previous says complete (the kill may fall between the
 //     two renames of the commit, never losing both);
 //   - every folder a killed run left says `running` or, once the next run marked it, `interrupted` (or it is
-//     an out.old-* folder: a superseded result killed while being deleted, which the next run deletes).
+//     an out.old-* folder: a superseded result killed while being deleted, which the next run deletes), or
+//     it is a staging folder killed between its mkdir and its first run.yaml (written whole, by a rename):
+//     then it holds no result at all. (That window is microseconds; a loaded machine hit it once.)
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -73,7 +75,10 @@ void killTest(const std::string& case_name, std::uint32_t seed) {
         if (name == "out" || name == "out.previous") a_complete_survives = true;
       } else if (name.rfind("out.old-", 0) != 0) {  // out.old-*: an older result killed while being deleted
         CHECK(name.rfind("out.running-", 0) == 0);  // only a killed run's folder is not complete
-        CHECK((st == "running" || st == "interrupted"));
+        if (st.empty())
+          CHECK(csvFiles(e.path()).empty());  // killed before its run.yaml: nothing written
+        else
+          CHECK((st == "running" || st == "interrupted"));
       }
     }
     CHECK(a_complete_survives);
