@@ -477,11 +477,6 @@ FreeVortexWake::Relaxed FreeVortexWake::relax(const std::vector<LiftingLine>& bl
 }
 
 double FreeVortexWake::relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
-                                       const SegmentSet& attached) {
-  return relaxationSweep(blades, flow, attached, opt_.relaxation_factor);
-}
-
-double FreeVortexWake::relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
                                        const SegmentSet& attached, double w) {
   // The wake steady in the blades' frame: marker j now is the particle that was marker j − 1 a wake step
   // h = Δζ/Ω ago, when the whole geometry stood turned by −Δζ about the shaft (R₋ = R_z(−Δζ)). The

@@ -126,10 +126,9 @@ public:
   int unsettledUpdates() const { return unsettled_updates_; }
   /// Whether the geometry is found by relaxation for this flow (Solver and μ).
   bool relaxes(const WakeFlow& flow) const;
-  /// Relaxation: one fixed-point iteration with the blades and `attached` of now; returns max |r̂ − r| / R.
-  double relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
-                         const SegmentSet& attached);
-  /// The same with the factor w in place of relaxation_factor.
+  /// Relaxation: one fixed-point iteration with the blades and `attached` of now and the factor w (settle()
+  /// and the march's updates pass relaxation_factor, reduced while the residual grows); returns
+  /// max |r̂ − r| / R.
   double relaxationSweep(const std::vector<LiftingLine>& blades, const WakeFlow& flow,
                          const SegmentSet& attached, double w);
   const FreeWakeOptions& options() const { return opt_; }
